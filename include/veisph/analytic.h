@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#ifndef veisph_analytic_h
+#define veisph_analytic_h
+
+#include <veisph/types.h>
+
+namespace veisph
+{
+  /** Analytic reference solutions for the verification cases (doc/cases.md). */
+  namespace analytic
+  {
+    /**
+     * Taylor-Green vortex on the unit periodic box:
+     * u = -cos(2 pi x) sin(2 pi y) e^{-8 pi^2 nu t}, v = sin(2 pi x) cos(2 pi y) e^{-8 pi^2 nu t}.
+     */
+    Vector2
+    taylor_green(const Point2 &x, const double t, const double nu);
+
+    /**
+     * Start-up of Newtonian channel flow between walls at y0 and y1 = y0 + H
+     * driven by a body force f along x, from rest:
+     * u = (f H^2 / 8 nu) [4 e (1 - e) - sum_{N = (2n-1) pi} 32/N^3 sin(N e) exp(-N^2 nu t / H^2)],
+     * e = (y - y0)/H.
+     */
+    double
+    poiseuille(const double y, const double t, const double y0, const double H, const double f, const double nu);
+
+    /**
+     * Start-up of plane Couette flow between walls at y0 (speed ub along x)
+     * and y0 + H (speed ut), from rest:
+     * u = ub + (ut - ub) e + sum_n b_n sin(n pi e) exp(-n^2 pi^2 nu t / H^2),
+     * b_n = -(2/(n pi)) (ub - (-1)^n ut).
+     */
+    double
+    plane_couette(const double y, const double t, const double y0, const double H, const double ub, const double ut,
+                  const double nu);
+  } // namespace analytic
+} // namespace veisph
+
+#endif

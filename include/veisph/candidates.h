@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#ifndef veisph_candidates_h
+#define veisph_candidates_h
+
+#include <veisph/types.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace veisph
+{
+  /** What a neighbour candidate is. */
+  enum class CandidateKind : unsigned char
+  {
+    real,          ///< an owned or ghost particle at its own position
+    wall_mirror,   ///< reflection of a real particle in a wall patch
+    corner_mirror, ///< point reflection through a convex wall-wall corner
+    circle_mirror, ///< radial reflection in a circle
+    periodic_image ///< a translated copy of any of the above
+  };
+
+  /**
+   * Every particle that can be the neighbour j of an owned particle: the
+   * owned particles [0, n_local), the ghost particles [n_local, n_real), then
+   * mirror particles and periodic images. A candidate carries the values of
+   * its source (a real particle, index into [0, n_real)) mapped as
+   * u_c = velocity_map * u_source + velocity_offset and
+   * p_c = p_source + pressure_offset.
+   */
+  struct CandidateSet
+  {
+    unsigned int n_local = 0;
+    unsigned int n_real  = 0;
+
+    std::vector<Point2>        position;
+    std::vector<unsigned int>  source;
+    std::vector<CandidateKind> kind;
+    std::vector<Matrix2>       velocity_map;
+    std::vector<Vector2>       velocity_offset;
+    std::vector<double>        pressure_offset;
+    /** Unit normal of the mirroring wall (from the mirror towards the fluid), for tensor rules. */
+    std::vector<Vector2>       normal;
+    /** A key independent of the MPI partition: fixes the summation order. */
+    std::vector<std::uint64_t> key;
+
+    unsigned int
+    size() const
+    {
+      return position.size();
+    }
+
+    /** Reset to the real particles only, with identity maps. */
+    void
+    reset(const std::vector<Point2> &real_positions, const std::vector<unsigned int> &global_ids,
+          const unsigned int n_local);
+
+    /** Append one candidate derived from candidate @p parent. */
+    void
+    add_derived(const unsigned int parent, const Point2 &x, const CandidateKind kind, const Matrix2 &map,
+                const Vector2 &offset, const double dp, const Vector2 &normal, const unsigned int code);
+
+    /** Expand a per-real-particle velocity field to all candidates. */
+    void
+    expand_velocity(const std::vector<Vector2> &real_values, std::vector<Vector2> &values) const;
+
+    /** Expand a per-real-particle pressure to all candidates (adds the pressure offsets). */
+    void
+    expand_pressure(const std::vector<double> &real_values, std::vector<double> &values) const;
+
+    /** Expand a scalar that is simply copied (periodic, even reflection). */
+    void
+    expand_even(const std::vector<double> &real_values, std::vector<double> &values) const;
+  };
+} // namespace veisph
+
+#endif

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#ifndef veisph_operators_h
+#define veisph_operators_h
+
+#include <veisph/neighbour_list.h>
+
+#include <string>
+#include <vector>
+
+namespace veisph
+{
+  /**
+   * SPH operators on flat neighbour lists. Inputs are indexed by candidate
+   * (the first n_local entries are the owned particles); outputs by owned
+   * particle. All sums run over j in the neighbour list of i.
+   */
+  namespace operators
+  {
+    /** Which discrete Laplacian fills NeighbourList::L. */
+    enum class LaplacianType
+    {
+      /**
+       * Morris (1997) / Cummins-Rudman: L_ij = -2 (r.G)/(r^2 + eta h^2),
+       * uncorrected; eta = 0.01 in the reference code.
+       */
+      morris,
+      /**
+       * Weighted least-squares Taylor fit of value, gradient and Hessian
+       * (second-order consistent, exact for quadratic fields on any particle
+       * arrangement with a non-degenerate neighbourhood), weights W_ij.
+       */
+      consistent
+    };
+
+    LaplacianType
+    parse_laplacian(const std::string &name);
+
+    /**
+     * Bonet-Lok correction: B_i = (-sum_j G_ij (x) r_ij)^{-1}, Gc_ij = B_i G_ij,
+     * so that sum_j (phi_j - phi_i) Gc_ij is exact for linear phi. Also fills
+     * the Laplacian weights L_ij. Returns the number of particles whose
+     * consistent Laplacian fell back to the Morris form (degenerate
+     * neighbourhood).
+     */
+    unsigned int
+    compute_corrections(NeighbourList &nl, const LaplacianType laplacian, const double h,
+                        const double morris_regulariser = 0.01);
+
+    /** <grad phi>_i = sum_j (phi_j - phi_i) Gc_ij. */
+    void
+    gradient(const NeighbourList &nl, const std::vector<double> &phi, std::vector<Vector2> &grad);
+
+    /** <div u>_i = sum_j (u_j - u_i) . Gc_ij. */
+    void
+    divergence(const NeighbourList &nl, const std::vector<Vector2> &u, std::vector<double> &div);
+
+    /** (<grad u>_i)_ab = sum_j (u_j - u_i)_a (Gc_ij)_b, i.e. d u_a / d x_b. */
+    void
+    velocity_gradient(const NeighbourList &nl, const std::vector<Vector2> &u, std::vector<Matrix2> &grad);
+
+    /** <lap phi>_i = sum_j L_ij (phi_j - phi_i). */
+    void
+    laplacian(const NeighbourList &nl, const std::vector<double> &phi, std::vector<double> &lap);
+
+    /** Vector Laplacian, component-wise. */
+    void
+    laplacian(const NeighbourList &nl, const std::vector<Vector2> &u, std::vector<Vector2> &lap);
+  } // namespace operators
+} // namespace veisph
+
+#endif

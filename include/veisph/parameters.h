@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#ifndef veisph_parameters_h
+#define veisph_parameters_h
+
+#include <veisph/types.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace veisph
+{
+  /**
+   * All run-time parameters of a case, grouped by subsection of the .prm
+   * file. Each group declares its entries (with defaults, patterns and
+   * documentation) and parses them; parse() also checks ranges and
+   * cross-entry consistency and throws a message that names the file, the
+   * subsection, the entry and what is allowed.
+   */
+  struct Parameters
+  {
+    struct Time
+    {
+      double       end_time            = 1.0;
+      double       cfl_coefficient     = 0.4;
+      double       viscous_coefficient = 0.2;
+      double       force_coefficient   = 0.25;
+      double       maximum_time_step   = 1.0;
+      unsigned int maximum_steps       = 0;
+    } time;
+
+    struct Discretisation
+    {
+      double       particle_spacing       = 1.0 / 30;
+      double       smoothing_length_ratio = 1.3;
+      std::string  kernel                 = "quintic";
+      std::string  laplacian              = "consistent";
+      double       morris_regulariser     = 0.01;
+      unsigned int cell_width_factor      = 0;
+    } discretisation;
+
+    struct Physics
+    {
+      double      viscosity_ratio   = 1.0;
+      double      prandtl_number    = 1.0;
+      double      rayleigh_number   = 1.0;
+      double      elasticity_number = 0.0;
+      std::string model             = "newtonian";
+      std::string body_force        = "0; 0";
+      bool        ale_correction    = true;
+
+      /** Re = sqrt(Ra/Pr). */
+      double
+      reynolds_number() const;
+      /** Wi = El Re. */
+      double
+      weissenberg_number() const;
+    } physics;
+
+    struct InitialConditions
+    {
+      std::string velocity     = "0; 0";
+      std::string fluid_region = "1";
+    } initial_conditions;
+
+    struct Geometry
+    {
+      std::vector<Point2>      nodes;
+      std::vector<std::string> patch_types;
+      std::vector<int>         periodic_partners;
+      std::vector<std::string> patch_velocities;
+      /** (centre x, centre y, signed radius, angular velocity) per circle. */
+      std::vector<std::array<double, 4>> circles;
+    } geometry;
+
+    struct PressureSolver
+    {
+      double       tolerance          = 1e-8;
+      unsigned int maximum_iterations = 1000;
+      std::string  initial_guess      = "previous";
+      std::string  on_failure         = "stop";
+      std::string  preconditioner     = "jacobi";
+    } pressure_solver;
+
+    struct Shifting
+    {
+      bool   enable             = true;
+      double coefficient        = 0.25;
+      double tensile_coefficient = 0.25;
+      double tensile_exponent   = 4;
+      double maximum_shift      = 0.1;
+    } shifting;
+
+    struct Output
+    {
+      std::string  directory          = "veisph-run";
+      double       interval           = 0.1;
+      bool         write_particles    = true;
+      unsigned int progress_interval  = 100;
+      std::string  reference_solution = "none";
+    } output;
+
+    /** Name of the input (file name or "<default case>") for messages. */
+    std::string source = "<input>";
+
+    /** Declare every entry in @p prm. */
+    static void
+    declare(dealii::ParameterHandler &prm);
+
+    /** Read every entry from @p prm and validate. */
+    void
+    parse(dealii::ParameterHandler &prm, const std::string &source_name);
+  };
+
+  /** The embedded default case (a short Newtonian Poiseuille channel). */
+  extern const char *default_case_prm;
+} // namespace veisph
+
+#endif

@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#ifndef veisph_particle_system_h
+#define veisph_particle_system_h
+
+#include <deal.II/base/mpi.h>
+
+#include <veisph/geometry.h>
+#include <veisph/types.h>
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace veisph
+{
+  /**
+   * The per-particle fields a scene stores, in order. Each field has a name
+   * (used for output) and a number of components; a scene declares only the
+   * fields its physics needs (no conformation for a Newtonian case).
+   */
+  struct PropertyLayout
+  {
+    struct Field
+    {
+      std::string  name;
+      unsigned int n_components;
+      bool         is_vector;
+      unsigned int offset;
+    };
+    std::vector<Field> fields;
+    unsigned int       n_properties = 0;
+
+    /** Append a field and return its offset. */
+    unsigned int
+    add(const std::string &name, const unsigned int n_components, const bool is_vector);
+  };
+
+  /**
+   * The real (owned and ghost) particles of this rank as flat arrays,
+   * gathered from the ParticleHandler after a sort: owned particles
+   * [0, n_local), ghosts [n_local, n_local + n_ghost).
+   */
+  struct RealParticles
+  {
+    unsigned int              n_local = 0;
+    unsigned int              n_ghost = 0;
+    std::vector<Point2>       position;
+    std::vector<unsigned int> id;
+    /** Global row of each particle in the pressure system. */
+    std::vector<unsigned int> row;
+    /** Properties, n_properties per particle, in the PropertyLayout order. */
+    std::vector<double>       properties;
+
+    unsigned int
+    size() const
+    {
+      return n_local + n_ghost;
+    }
+  };
+
+  /**
+   * Owner of the particles: the background p::d::Triangulation (with p4est
+   * periodicity on periodic box sides), the Particles::ParticleHandler (MPI
+   * ownership, migration, output) and the halo exchange of ghost particles
+   * over the ghost-cell layer (including periodic ghost cells, which deal.II
+   * 9.4's own ghost-particle exchange misses).
+   *
+   * Invariant: no flat index survives sort(); gather() must follow it.
+   */
+  class ParticleSystem
+  {
+  public:
+    /**
+     * Build the background mesh for @p geometry: cells of width m dx >=
+     * @p support (m = @p cell_width_factor, 0: automatic), one padding cell
+     * beyond non-periodic sides, faces at whole multiples of dx from the
+     * lower corner so that no lattice particle lies on a face.
+     */
+    ParticleSystem(const MPI_Comm comm, const Geometry &geometry, const double spacing, const double support,
+                   const unsigned int cell_width_factor, const PropertyLayout &layout, const std::string &source);
+    ~ParticleSystem();
+
+    /**
+     * Fill the fluid region with a lattice x = lower + (i + 1/2, j + 1/2) dx,
+     * keeping the points where @p is_fluid holds, with properties from
+     * @p initial (called with the position and a view of n_properties values).
+     * Particle ids are the lattice indices, independent of the partition.
+     */
+    void
+    create_lattice(const std::function<bool(const Point2 &)> &is_fluid,
+                   const std::function<void(const Point2 &, double *)> &initial);
+
+    /** Number of particles over all ranks. */
+    unsigned int
+    n_global_particles() const;
+
+    /** Number of particles owned by this rank. */
+    unsigned int
+    n_locally_owned_particles() const;
+
+    /**
+     * Re-bin after the positions changed: wrap periodic coordinates, sort into
+     * cells and ranks. Throws if a particle was lost.
+     */
+    void
+    sort();
+
+    /** Gather owned particles, number them, and exchange ghosts. */
+    void
+    gather(RealParticles &particles);
+
+    /**
+     * Refresh the ghost part of a per-real-particle field with
+     * @p n_components doubles per particle (the owned part is sent).
+     */
+    void
+    update_ghosts(std::vector<double> &values, const unsigned int n_components) const;
+
+    /** Write positions and properties of the owned particles (same order as gather()). */
+    void
+    scatter(const std::vector<Point2> &positions, const std::vector<double> &properties);
+
+    /** Write solution-NNNNN.vtu/.pvtu; returns the .pvtu file name. */
+    std::string
+    write_output(const std::string &directory, const unsigned int counter) const;
+
+    /** Particles lost (deal.II particle_lost signal) since construction. */
+    unsigned int
+    n_lost_particles() const;
+
+    /** Number of background cells in x and y, and the cell widths. */
+    std::array<unsigned int, 2>
+    n_cells() const;
+
+    const MPI_Comm &
+    get_communicator() const;
+
+  private:
+    struct Implementation;
+    std::unique_ptr<Implementation> impl;
+  };
+} // namespace veisph
+
+#endif

@@ -1,0 +1,21 @@
+#!/bin/bash
+# SPDX-License-Identifier: LGPL-2.1-or-later
+# Installs veisph's dependencies from Debian's archive, configures a Release build in build/ and builds it.
+# Usage: bash scripts/setup.sh        (as root on Debian 12; idempotent)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages="libdeal.ii-dev openmpi-bin numdiff ccache ninja-build cmake g++ python3-numpy python3-matplotlib python3-vtk9"
+missing=""
+for p in $packages; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update
+  apt-get install -y --no-install-recommends $missing
+fi
+
+export CCACHE_DIR="${CCACHE_DIR:-$HOME/.ccache}"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j "$(nproc)"

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#include <deal.II/base/numbers.h>
+
+#include <veisph/analytic.h>
+
+#include <cmath>
+
+namespace veisph
+{
+  namespace analytic
+  {
+    using dealii::numbers::PI;
+
+    Vector2
+    taylor_green(const Point2 &x, const double t, const double nu)
+    {
+      const double k = 2 * PI;
+      const double a = std::exp(-2 * nu * k * k * t);
+      return Vector2({-std::cos(k * x[0]) * std::sin(k * x[1]) * a, std::sin(k * x[0]) * std::cos(k * x[1]) * a});
+    }
+
+
+
+    double
+    poiseuille(const double y, const double t, const double y0, const double H, const double f, const double nu)
+    {
+      const double e   = (y - y0) / H;
+      double       sum = 0;
+      for (unsigned int n = 1; n <= 2000; ++n)
+        {
+          const double N     = (2.0 * n - 1.0) * PI;
+          const double decay = std::exp(-N * N * nu * t / (H * H));
+          if (decay < 1e-300)
+            break;
+          sum += 32.0 / (N * N * N) * std::sin(N * e) * decay;
+        }
+      return f * H * H / (8 * nu) * (4 * e * (1 - e) - sum);
+    }
+
+
+
+    double
+    plane_couette(const double y, const double t, const double y0, const double H, const double ub, const double ut,
+                  const double nu)
+    {
+      const double e = (y - y0) / H;
+      double       u = ub + (ut - ub) * e;
+      for (unsigned int n = 1; n <= 20000; ++n)
+        {
+          const double decay = std::exp(-n * n * PI * PI * nu * t / (H * H));
+          if (decay < 1e-18)
+            break;
+          const double bn = -(2.0 / (n * PI)) * (ub - ((n % 2 == 0) ? 1.0 : -1.0) * ut);
+          u += bn * std::sin(n * PI * e) * decay;
+        }
+      return u;
+    }
+  } // namespace analytic
+} // namespace veisph

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#include <deal.II/base/exceptions.h>
+
+#include <veisph/candidates.h>
+
+namespace veisph
+{
+  void
+  CandidateSet::reset(const std::vector<Point2> &real_positions, const std::vector<unsigned int> &global_ids,
+                      const unsigned int n_local_particles)
+  {
+    n_local = n_local_particles;
+    n_real  = real_positions.size();
+    Assert(global_ids.size() == n_real, dealii::ExcInternalError());
+    position = real_positions;
+    source.resize(n_real);
+    kind.assign(n_real, CandidateKind::real);
+    velocity_map.assign(n_real, identity_matrix());
+    velocity_offset.assign(n_real, Vector2());
+    pressure_offset.assign(n_real, 0.0);
+    normal.assign(n_real, Vector2());
+    key.resize(n_real);
+    for (unsigned int i = 0; i < n_real; ++i)
+      {
+        source[i] = i;
+        key[i]    = static_cast<std::uint64_t>(global_ids[i]) << 20;
+      }
+  }
+
+
+
+  void
+  CandidateSet::add_derived(const unsigned int parent, const Point2 &x, const CandidateKind k, const Matrix2 &map,
+                            const Vector2 &offset, const double dp, const Vector2 &n, const unsigned int code)
+  {
+    position.push_back(x);
+    source.push_back(source[parent]);
+    kind.push_back(k);
+    // compose: u_new = map (M_p u + b_p) + offset
+    velocity_map.push_back(map * velocity_map[parent]);
+    velocity_offset.push_back(map * velocity_offset[parent] + offset);
+    pressure_offset.push_back(pressure_offset[parent] + dp);
+    normal.push_back(k == CandidateKind::periodic_image ? normal[parent] : n);
+    // key = global id (32 bits) | mirror code (16 bits) | image code (4 bits):
+    // mirrors are made from real particles, images from reals or mirrors.
+    if (k == CandidateKind::periodic_image)
+      {
+        Assert(code < 16 && (key[parent] & 15u) == 0, dealii::ExcInternalError());
+        key.push_back(key[parent] | code);
+      }
+    else
+      {
+        Assert(code < (1u << 16) && (key[parent] & ((1u << 20) - 1)) == 0, dealii::ExcInternalError());
+        key.push_back(key[parent] | (static_cast<std::uint64_t>(code) << 4));
+      }
+  }
+
+
+
+  void
+  CandidateSet::expand_velocity(const std::vector<Vector2> &real_values, std::vector<Vector2> &values) const
+  {
+    values.resize(size());
+    for (unsigned int c = 0; c < n_real; ++c)
+      values[c] = real_values[c];
+    for (unsigned int c = n_real; c < size(); ++c)
+      values[c] = velocity_map[c] * real_values[source[c]] + velocity_offset[c];
+  }
+
+
+
+  void
+  CandidateSet::expand_pressure(const std::vector<double> &real_values, std::vector<double> &values) const
+  {
+    values.resize(size());
+    for (unsigned int c = 0; c < n_real; ++c)
+      values[c] = real_values[c];
+    for (unsigned int c = n_real; c < size(); ++c)
+      values[c] = real_values[source[c]] + pressure_offset[c];
+  }
+
+
+
+  void
+  CandidateSet::expand_even(const std::vector<double> &real_values, std::vector<double> &values) const
+  {
+    values.resize(size());
+    for (unsigned int c = 0; c < size(); ++c)
+      values[c] = real_values[source[c]];
+  }
+} // namespace veisph

@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+//
+// veisph: mpirun -np N veisph [case.prm] [--set "Subsection/Entry=value" ...]
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <veisph/parameters.h>
+#include <veisph/simulation.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+namespace
+{
+  const char *usage = R"(Usage: mpirun -np N veisph [case.prm] [options]
+
+Runs the case described by case.prm (see prm/ for examples). Without a case
+file, runs a small embedded Newtonian Poiseuille case.
+
+Options:
+  --help                 print this message and exit
+  --print-parameters     print every parameter with its default, pattern and
+                         documentation in .prm syntax and exit
+  --set "Sub/Entry=val"  override an entry after reading the file (repeatable;
+                         nested subsections as "A/B/Entry=val")
+
+A run writes into the output directory (subsection Output, entry Directory):
+original.prm, used.prm, statistics.csv, errors.csv (cases with a reference
+solution), solution.pvd with solution-NNNNN.pvtu/.vtu, and timing.csv.
+)";
+
+  void
+  apply_override(dealii::ParameterHandler &prm, const std::string &setting)
+  {
+    const auto eq = setting.find('=');
+    AssertThrow(eq != std::string::npos && eq > 0,
+                dealii::ExcMessage("Invalid input: --set expects \"Subsection/Entry=value\", got <" + setting + ">"));
+    const std::string path  = setting.substr(0, eq);
+    const std::string value = setting.substr(eq + 1);
+    std::vector<std::string> parts;
+    std::stringstream        ss(path);
+    for (std::string item; std::getline(ss, item, '/');)
+      parts.push_back(dealii::Utilities::trim(item));
+    for (unsigned int i = 0; i + 1 < parts.size(); ++i)
+      prm.enter_subsection(parts[i]);
+    try
+      {
+        prm.set(parts.back(), dealii::Utilities::trim(value));
+      }
+    catch (const std::exception &e)
+      {
+        throw dealii::ExcMessage("Invalid input: --set \"" + setting + "\": " + e.what());
+      }
+    for (unsigned int i = 0; i + 1 < parts.size(); ++i)
+      prm.leave_subsection();
+  }
+} // namespace
+
+
+
+int
+main(int argc, char **argv)
+{
+  using namespace dealii;
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const MPI_Comm                   comm = MPI_COMM_WORLD;
+  const unsigned int               rank = Utilities::MPI::this_mpi_process(comm);
+
+  std::unique_ptr<veisph::Simulation> simulation;
+  // Phase 1: arguments, input and set-up. Every rank does the same work, so
+  // an error is raised on all ranks alike: report it once and exit cleanly.
+  try
+    {
+      std::string              file;
+      std::vector<std::string> overrides;
+      bool                     print_parameters = false;
+      for (int a = 1; a < argc; ++a)
+        {
+          const std::string arg = argv[a];
+          if (arg == "--help" || arg == "-h")
+            {
+              if (rank == 0)
+                std::cout << usage;
+              return 0;
+            }
+          else if (arg == "--print-parameters")
+            print_parameters = true;
+          else if (arg == "--set")
+            {
+              AssertThrow(a + 1 < argc, ExcMessage("Invalid input: --set needs an argument \"Subsection/Entry=value\""));
+              overrides.push_back(argv[++a]);
+            }
+          else if (arg.rfind("--set=", 0) == 0)
+            overrides.push_back(arg.substr(6));
+          else if (arg.rfind("--", 0) == 0)
+            {
+              AssertThrow(false, ExcMessage("Invalid input: unknown option <" + arg + ">; see --help"));
+            }
+          else
+            {
+              AssertThrow(file.empty(), ExcMessage("Invalid input: more than one case file given (<" + file + "> and <" +
+                                                   arg + ">)"));
+              file = arg;
+            }
+        }
+
+      ParameterHandler prm;
+      veisph::Parameters::declare(prm);
+      if (print_parameters)
+        {
+          if (rank == 0)
+            prm.print_parameters(std::cout, ParameterHandler::PRM);
+          return 0;
+        }
+
+      std::string original, source;
+      if (file.empty())
+        {
+          source   = "<embedded default case>";
+          original = veisph::default_case_prm;
+          if (rank == 0)
+            std::cout << "No case file given: running the embedded default case (Newtonian Poiseuille start-up, "
+                         "dx = 1/20, t = 0.3). See --help."
+                      << std::endl;
+          prm.parse_input_from_string(original, source);
+        }
+      else
+        {
+          source = file;
+          std::ifstream in(file);
+          AssertThrow(in.good(), ExcMessage("Invalid input: cannot open the case file <" + file + ">"));
+          std::stringstream text;
+          text << in.rdbuf();
+          original = text.str();
+          prm.parse_input(file);
+        }
+      for (const auto &o : overrides)
+        {
+          apply_override(prm, o);
+          original += "\n# command-line override: --set \"" + o + "\"";
+        }
+      if (!overrides.empty())
+        original += "\n";
+
+      veisph::Parameters parameters;
+      parameters.parse(prm, source);
+      std::ostringstream used;
+      prm.print_parameters(used, ParameterHandler::ShortPRM);
+      simulation = std::make_unique<veisph::Simulation>(comm, parameters, original, used.str());
+    }
+  catch (const std::exception &e)
+    {
+      if (rank == 0)
+        std::cerr << "\nveisph: error\n" << e.what() << std::endl;
+      return 1;
+    }
+
+  // Phase 2: the run. An error may arise on one rank only: report it from
+  // that rank and end all ranks.
+  try
+    {
+      simulation->run();
+    }
+  catch (const std::exception &e)
+    {
+      if (rank != 0)
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      std::cerr << "\nveisph: error on rank " << rank << "\n" << e.what() << std::endl;
+      if (Utilities::MPI::n_mpi_processes(comm) > 1)
+        MPI_Abort(comm, 2);
+      return 2;
+    }
+  return 0;
+}

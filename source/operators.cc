@@ -1,0 +1,236 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#include <deal.II/base/exceptions.h>
+
+#include <veisph/operators.h>
+
+#include <cmath>
+
+namespace veisph
+{
+  namespace operators
+  {
+    LaplacianType
+    parse_laplacian(const std::string &name)
+    {
+      if (name == "morris")
+        return LaplacianType::morris;
+      if (name == "consistent")
+        return LaplacianType::consistent;
+      AssertThrow(false, dealii::ExcMessage("Unknown Laplacian <" + name + ">; allowed: morris|consistent"));
+      return LaplacianType::morris;
+    }
+
+
+
+    namespace
+    {
+      /**
+       * Solve the symmetric 5x5 system M s = e by Cholesky. Returns false if M
+       * is not (numerically) positive definite.
+       */
+      bool
+      solve_spd5(double M[5][5], const double e[5], double s[5])
+      {
+        double Lc[5][5] = {};
+        for (unsigned int i = 0; i < 5; ++i)
+          for (unsigned int j = 0; j <= i; ++j)
+            {
+              double sum = M[i][j];
+              for (unsigned int k = 0; k < j; ++k)
+                sum -= Lc[i][k] * Lc[j][k];
+              if (i == j)
+                {
+                  if (sum <= 1e-10 * M[i][i])
+                    return false;
+                  Lc[i][i] = std::sqrt(sum);
+                }
+              else
+                Lc[i][j] = sum / Lc[j][j];
+            }
+        double y[5];
+        for (unsigned int i = 0; i < 5; ++i)
+          {
+            double sum = e[i];
+            for (unsigned int k = 0; k < i; ++k)
+              sum -= Lc[i][k] * y[k];
+            y[i] = sum / Lc[i][i];
+          }
+        for (int i = 4; i >= 0; --i)
+          {
+            double sum = y[i];
+            for (unsigned int k = i + 1; k < 5; ++k)
+              sum -= Lc[k][i] * s[k];
+            s[i] = sum / Lc[i][i];
+          }
+        return true;
+      }
+    } // namespace
+
+
+
+    unsigned int
+    compute_corrections(NeighbourList &nl, const LaplacianType laplacian, const double h,
+                        const double morris_regulariser)
+    {
+      const unsigned int n = nl.n_particles();
+      unsigned int       n_fallback = 0;
+      const double       eta_h2 = morris_regulariser * h * h;
+      const double       inv_h  = 1.0 / h;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const std::size_t b = nl.start[i], e = nl.start[i + 1];
+          // Bonet-Lok: M = -sum G (x) r ; B = M^{-1}
+          double m00 = 0, m01 = 0, m10 = 0, m11 = 0;
+          for (std::size_t k = b; k < e; ++k)
+            {
+              m00 -= nl.G[k][0] * nl.r[k][0];
+              m01 -= nl.G[k][0] * nl.r[k][1];
+              m10 -= nl.G[k][1] * nl.r[k][0];
+              m11 -= nl.G[k][1] * nl.r[k][1];
+            }
+          const double det = m00 * m11 - m01 * m10;
+          Matrix2      B;
+          if (std::abs(det) > 1e-12)
+            {
+              B[0][0] = m11 / det;
+              B[0][1] = -m01 / det;
+              B[1][0] = -m10 / det;
+              B[1][1] = m00 / det;
+            }
+          else
+            B = identity_matrix();
+          for (std::size_t k = b; k < e; ++k)
+            nl.Gc[k] = B * nl.G[k];
+
+          bool use_morris = (laplacian == LaplacianType::morris);
+          if (!use_morris)
+            {
+              // weighted least squares in scaled offsets z = (x_j - x_i)/h:
+              // phi_j - phi_i ~ d . theta, d = (zx, zy, zx^2/2, zx zy, zy^2/2)
+              double M[5][5] = {};
+              for (std::size_t k = b; k < e; ++k)
+                {
+                  const double zx = -nl.r[k][0] * inv_h, zy = -nl.r[k][1] * inv_h;
+                  const double d[5] = {zx, zy, 0.5 * zx * zx, zx * zy, 0.5 * zy * zy};
+                  const double w    = nl.W[k];
+                  for (unsigned int p = 0; p < 5; ++p)
+                    for (unsigned int q = 0; q <= p; ++q)
+                      M[p][q] += w * d[p] * d[q];
+                }
+              for (unsigned int p = 0; p < 5; ++p)
+                for (unsigned int q = p + 1; q < 5; ++q)
+                  M[p][q] = M[q][p];
+              const double sel[5] = {0, 0, 1, 0, 1};
+              double       s[5];
+              if (solve_spd5(M, sel, s))
+                {
+                  const double scale = inv_h * inv_h;
+                  for (std::size_t k = b; k < e; ++k)
+                    {
+                      const double zx = -nl.r[k][0] * inv_h, zy = -nl.r[k][1] * inv_h;
+                      const double dots = s[0] * zx + s[1] * zy + s[2] * 0.5 * zx * zx + s[3] * zx * zy +
+                                          s[4] * 0.5 * zy * zy;
+                      nl.L[k] = scale * nl.W[k] * dots;
+                    }
+                }
+              else
+                {
+                  use_morris = true;
+                  ++n_fallback;
+                }
+            }
+          if (use_morris)
+            for (std::size_t k = b; k < e; ++k)
+              nl.L[k] = -2.0 * (nl.r[k] * nl.G[k]) / (nl.r[k].norm_square() + eta_h2);
+        }
+      return n_fallback;
+    }
+
+
+
+    void
+    gradient(const NeighbourList &nl, const std::vector<double> &phi, std::vector<Vector2> &grad)
+    {
+      const unsigned int n = nl.n_particles();
+      grad.resize(n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          Vector2 g;
+          for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+            g += (phi[nl.neighbour[k]] - phi[i]) * nl.Gc[k];
+          grad[i] = g;
+        }
+    }
+
+
+
+    void
+    divergence(const NeighbourList &nl, const std::vector<Vector2> &u, std::vector<double> &div)
+    {
+      const unsigned int n = nl.n_particles();
+      div.resize(n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          double s = 0;
+          for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+            s += (u[nl.neighbour[k]] - u[i]) * nl.Gc[k];
+          div[i] = s;
+        }
+    }
+
+
+
+    void
+    velocity_gradient(const NeighbourList &nl, const std::vector<Vector2> &u, std::vector<Matrix2> &grad)
+    {
+      const unsigned int n = nl.n_particles();
+      grad.resize(n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          Matrix2 g;
+          for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+            {
+              const Vector2 du = u[nl.neighbour[k]] - u[i];
+              for (unsigned int a = 0; a < dim; ++a)
+                for (unsigned int c = 0; c < dim; ++c)
+                  g[a][c] += du[a] * nl.Gc[k][c];
+            }
+          grad[i] = g;
+        }
+    }
+
+
+
+    void
+    laplacian(const NeighbourList &nl, const std::vector<double> &phi, std::vector<double> &lap)
+    {
+      const unsigned int n = nl.n_particles();
+      lap.resize(n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          double s = 0;
+          for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+            s += nl.L[k] * (phi[nl.neighbour[k]] - phi[i]);
+          lap[i] = s;
+        }
+    }
+
+
+
+    void
+    laplacian(const NeighbourList &nl, const std::vector<Vector2> &u, std::vector<Vector2> &lap)
+    {
+      const unsigned int n = nl.n_particles();
+      lap.resize(n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          Vector2 s;
+          for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+            s += nl.L[k] * (u[nl.neighbour[k]] - u[i]);
+          lap[i] = s;
+        }
+    }
+  } // namespace operators
+} // namespace veisph

@@ -1,0 +1,317 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/lac/vector.h>
+
+#include <veisph/kernel.h>
+#include <veisph/parameters.h>
+
+#include <cmath>
+
+namespace veisph
+{
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+
+  namespace
+  {
+    [[noreturn]] void
+    input_error(const std::string &source, const std::string &subsection, const std::string &entry,
+                const std::string &what)
+    {
+      throw dealii::ExcMessage("Invalid input in " + source + ", subsection '" + subsection + "', entry '" +
+                               entry + "': " + what);
+    }
+
+    void
+    require_positive(const double value, const std::string &source, const std::string &subsection,
+                     const std::string &entry)
+    {
+      if (!(value > 0) || !std::isfinite(value))
+        input_error(source, subsection, entry, "the value " + std::to_string(value) + " is not allowed; it must be > 0");
+    }
+
+    /** Check that @p expressions (separated by ';') parse as functions of x, y, t. */
+    void
+    check_expression(const std::string &expressions, const unsigned int n_components, const std::string &source,
+                     const std::string &subsection, const std::string &entry)
+    {
+      const auto parts = dealii::Utilities::split_string_list(expressions, ';');
+      if (parts.size() != n_components)
+        input_error(source, subsection, entry,
+                    "expected " + std::to_string(n_components) + " expression(s) separated by ';', got " +
+                      std::to_string(parts.size()) + " in <" + expressions + ">");
+      try
+        {
+          dealii::FunctionParser<2> f(n_components);
+          f.initialize("x,y,t", parts, std::map<std::string, double>{{"pi", M_PI}}, true);
+          dealii::Vector<double> v(n_components);
+          f.vector_value(dealii::Point<2>(0.123, 0.456), v);
+        }
+      catch (const std::exception &e)
+        {
+          input_error(source, subsection, entry,
+                      "the expression <" + expressions + "> does not parse as a function of x, y and t: " +
+                        std::string(e.what()).substr(0, 300));
+        }
+    }
+  } // namespace
+
+
+
+  double
+  Parameters::Physics::reynolds_number() const
+  {
+    return std::sqrt(rayleigh_number / prandtl_number);
+  }
+
+
+
+  double
+  Parameters::Physics::weissenberg_number() const
+  {
+    return elasticity_number * reynolds_number();
+  }
+
+
+
+  void
+  Parameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time");
+    {
+      prm.declare_entry("End time", "1.0", Patterns::Double(0), "Simulated (dimensionless) time at which the run stops.");
+      prm.declare_entry("CFL coefficient", "0.4", Patterns::Double(0), "dt <= C h / max|u|.");
+      prm.declare_entry("Viscous coefficient", "0.2", Patterns::Double(0),
+                        "dt <= C h^2 / nu with the total kinematic viscosity nu = 1/Re.");
+      prm.declare_entry("Force coefficient", "0.25", Patterns::Double(0), "dt <= C sqrt(h / max|f|).");
+      prm.declare_entry("Maximum time step", "1.0", Patterns::Double(0), "Upper bound for dt.");
+      prm.declare_entry("Maximum steps", "0", Patterns::Integer(0),
+                        "Stop after this many steps (0: no limit; End time still applies).");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Discretisation");
+    {
+      prm.declare_entry("Particle spacing", "0.0333333333333333", Patterns::Double(0),
+                        "Initial lattice spacing dx; particle volume dx^2. Must divide every periodic length.");
+      prm.declare_entry("Smoothing length ratio", "1.3", Patterns::Double(0), "h / dx.");
+      prm.declare_entry("Kernel", "quintic", Patterns::Selection(Kernel::pattern_names()),
+                        "Smoothing kernel: quintic spline (support 3h, the reference's) or Wendland C2 (support 2h).");
+      prm.declare_entry("Laplacian", "consistent", Patterns::Selection("morris|consistent"),
+                        "Discrete Laplacian for viscosity and the pressure Poisson equation: 'morris' (the "
+                        "reference's regularised form, biased) or 'consistent' (weighted least-squares, exact for "
+                        "quadratic fields).");
+      prm.declare_entry("Morris regulariser", "0.01", Patterns::Double(0),
+                        "eta in L_ij = -2 r.G/(r^2 + eta h^2) of the Morris Laplacian (0.01 in the reference).");
+      prm.declare_entry("Cell width factor", "0", Patterns::Integer(0),
+                        "Background cell width in units of dx (0: the smallest that covers the kernel support "
+                        "and divides every periodic length).");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Physics");
+    {
+      prm.declare_entry("Viscosity ratio", "1.0", Patterns::Double(0, 1), "beta = eta_s / eta_0.");
+      prm.declare_entry("Prandtl number", "1.0", Patterns::Double(0), "Pr; Re = sqrt(Ra/Pr).");
+      prm.declare_entry("Rayleigh number", "1.0", Patterns::Double(0), "Ra; Re = sqrt(Ra/Pr).");
+      prm.declare_entry("Elasticity number", "0.0", Patterns::Double(0), "El; Wi = El Re.");
+      prm.declare_entry("Constitutive model", "newtonian", Patterns::Selection("newtonian"),
+                        "Constitutive model. A Newtonian scene uses the total viscosity 1/Re.");
+      prm.declare_entry("Body force", "0; 0", Patterns::Anything(),
+                        "Body force f = (f_x; f_y) as expressions of x, y and t (muparser syntax).");
+      prm.declare_entry("ALE velocity correction", "true", Patterns::Bool(),
+                        "Include the shifting correction u_s . grad u of the arbitrary Lagrangian-Eulerian "
+                        "momentum equation (the reference code has it disabled).");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Initial conditions");
+    {
+      prm.declare_entry("Velocity", "0; 0", Patterns::Anything(), "Initial velocity (u; v) as expressions of x, y.");
+      prm.declare_entry("Fluid region", "1", Patterns::Anything(),
+                        "Lattice points where this expression of x, y is > 0 (and inside the geometry) are fluid.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Geometry");
+    {
+      prm.declare_entry("Nodes", "0,0 ; 1,0 ; 1,1 ; 0,1",
+                        Patterns::List(Patterns::List(Patterns::Double(), 2, 2, ","), 0, Patterns::List::max_int_value, ";"),
+                        "Boundary polygon nodes 'x,y ; x,y ; ...', counter-clockwise; patch k runs from node k to "
+                        "node k+1 (the last patch closes the polygon).");
+      prm.declare_entry("Patch types", "wall, periodic, wall, periodic",
+                        Patterns::List(Patterns::Selection("wall|periodic|open")), "Type of each patch.");
+      prm.declare_entry("Periodic partners", "0, 4, 0, 2", Patterns::List(Patterns::Integer(0)),
+                        "For each patch, the number (1-based) of its periodic partner patch; 0 for non-periodic patches.");
+      prm.declare_entry("Patch velocities", "0; 0; 0; 0", Patterns::Anything(),
+                        "Tangential wall speed of each patch along its direction (from its start node to its end "
+                        "node), as expressions of x, y, t separated by ';'.");
+      prm.declare_entry("Circles", "", Patterns::List(Patterns::List(Patterns::Double(), 4, 4, ","), 0,
+                                                       Patterns::List::max_int_value, ";"),
+                        "Circles 'cx, cy, radius, omega ; ...': radius > 0 an obstacle, < 0 an outer boundary; omega > "
+                        "0 rotates counter-clockwise (the reference code uses the opposite sign).");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Pressure solver");
+    {
+      prm.declare_entry("Tolerance", "1e-8", Patterns::Double(0), "Relative residual |Ap-b|/|b| to reach.");
+      prm.declare_entry("Maximum iterations", "1000", Patterns::Integer(1), "BiCGStab iteration limit.");
+      prm.declare_entry("Initial guess", "previous", Patterns::Selection("previous|zero"),
+                        "Start from the previous step's pressure or from zero (the reference).");
+      prm.declare_entry("On non-convergence", "stop", Patterns::Selection("stop|warn"),
+                        "What a pressure solve that misses the tolerance does.");
+      prm.declare_entry("Preconditioner", "jacobi", Patterns::Selection("jacobi"), "Preconditioner of BiCGStab.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Shifting");
+    {
+      prm.declare_entry("Enable", "true", Patterns::Bool(), "Fickian particle shifting (Lind et al. 2012).");
+      prm.declare_entry("Coefficient", "0.25", Patterns::Double(0), "D = C h^2 in dr = -D grad C.");
+      prm.declare_entry("Tensile coefficient", "0.25", Patterns::Double(0), "R in 1 + R (W/W(dx))^n.");
+      prm.declare_entry("Tensile exponent", "4", Patterns::Double(0), "n in 1 + R (W/W(dx))^n.");
+      prm.declare_entry("Maximum shift", "0.1", Patterns::Double(0), "Limit of |dr| in units of h.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    {
+      prm.declare_entry("Directory", "veisph-run", Patterns::DirectoryName(), "Where the run writes its files.");
+      prm.declare_entry("Interval", "0.1", Patterns::Double(0), "Simulated time between outputs.");
+      prm.declare_entry("Write particles", "true", Patterns::Bool(), "Write solution-NNNNN.pvtu files.");
+      prm.declare_entry("Progress interval", "100", Patterns::Integer(1), "Steps between progress lines.");
+      prm.declare_entry("Reference solution", "none",
+                        Patterns::Selection("none|taylor green|poiseuille|plane couette"),
+                        "Analytic solution to compare with at every output time (errors.csv).");
+    }
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  Parameters::parse(ParameterHandler &prm, const std::string &source_name)
+  {
+    source = source_name;
+
+    prm.enter_subsection("Time");
+    time.end_time            = prm.get_double("End time");
+    time.cfl_coefficient     = prm.get_double("CFL coefficient");
+    time.viscous_coefficient = prm.get_double("Viscous coefficient");
+    time.force_coefficient   = prm.get_double("Force coefficient");
+    time.maximum_time_step   = prm.get_double("Maximum time step");
+    time.maximum_steps       = prm.get_integer("Maximum steps");
+    prm.leave_subsection();
+    require_positive(time.cfl_coefficient, source, "Time", "CFL coefficient");
+    require_positive(time.viscous_coefficient, source, "Time", "Viscous coefficient");
+    require_positive(time.force_coefficient, source, "Time", "Force coefficient");
+    require_positive(time.maximum_time_step, source, "Time", "Maximum time step");
+
+    prm.enter_subsection("Discretisation");
+    discretisation.particle_spacing       = prm.get_double("Particle spacing");
+    discretisation.smoothing_length_ratio = prm.get_double("Smoothing length ratio");
+    discretisation.kernel                 = prm.get("Kernel");
+    discretisation.laplacian              = prm.get("Laplacian");
+    discretisation.morris_regulariser     = prm.get_double("Morris regulariser");
+    discretisation.cell_width_factor      = prm.get_integer("Cell width factor");
+    prm.leave_subsection();
+    require_positive(discretisation.particle_spacing, source, "Discretisation", "Particle spacing");
+    if (!(discretisation.smoothing_length_ratio >= 0.5 && discretisation.smoothing_length_ratio <= 4))
+      input_error(source, "Discretisation", "Smoothing length ratio", "must lie in [0.5, 4]");
+
+    prm.enter_subsection("Physics");
+    physics.viscosity_ratio   = prm.get_double("Viscosity ratio");
+    physics.prandtl_number    = prm.get_double("Prandtl number");
+    physics.rayleigh_number   = prm.get_double("Rayleigh number");
+    physics.elasticity_number = prm.get_double("Elasticity number");
+    physics.model             = prm.get("Constitutive model");
+    physics.body_force        = prm.get("Body force");
+    physics.ale_correction    = prm.get_bool("ALE velocity correction");
+    prm.leave_subsection();
+    require_positive(physics.prandtl_number, source, "Physics", "Prandtl number");
+    require_positive(physics.rayleigh_number, source, "Physics", "Rayleigh number");
+    check_expression(physics.body_force, 2, source, "Physics", "Body force");
+
+    prm.enter_subsection("Initial conditions");
+    initial_conditions.velocity     = prm.get("Velocity");
+    initial_conditions.fluid_region = prm.get("Fluid region");
+    prm.leave_subsection();
+    check_expression(initial_conditions.velocity, 2, source, "Initial conditions", "Velocity");
+    check_expression(initial_conditions.fluid_region, 1, source, "Initial conditions", "Fluid region");
+
+    prm.enter_subsection("Geometry");
+    {
+      geometry.nodes.clear();
+      for (const auto &node : dealii::Utilities::split_string_list(prm.get("Nodes"), ';'))
+        {
+          const auto xy = dealii::Utilities::string_to_double(dealii::Utilities::split_string_list(node, ','));
+          geometry.nodes.emplace_back(xy[0], xy[1]);
+        }
+      geometry.patch_types = dealii::Utilities::split_string_list(prm.get("Patch types"), ',');
+      geometry.periodic_partners.clear();
+      for (const int p : dealii::Utilities::string_to_int(dealii::Utilities::split_string_list(prm.get("Periodic partners"), ',')))
+        geometry.periodic_partners.push_back(p);
+      geometry.patch_velocities = dealii::Utilities::split_string_list(prm.get("Patch velocities"), ';');
+      geometry.circles.clear();
+      for (const auto &circle : dealii::Utilities::split_string_list(prm.get("Circles"), ';'))
+        {
+          const auto v = dealii::Utilities::string_to_double(dealii::Utilities::split_string_list(circle, ','));
+          geometry.circles.push_back({{v[0], v[1], v[2], v[3]}});
+        }
+    }
+    prm.leave_subsection();
+    for (unsigned int k = 0; k < geometry.patch_velocities.size(); ++k)
+      try
+        {
+          dealii::FunctionParser<2> f(1);
+          f.initialize("x,y,t", geometry.patch_velocities[k], std::map<std::string, double>{{"pi", M_PI}}, true);
+          f.value(dealii::Point<2>(0.1, 0.2));
+        }
+      catch (const std::exception &e)
+        {
+          input_error(source, "Geometry", "Patch velocities",
+                      "the expression <" + geometry.patch_velocities[k] + "> of patch " + std::to_string(k + 1) +
+                        " does not parse as a function of x, y, t: " + std::string(e.what()).substr(0, 300));
+        }
+
+    prm.enter_subsection("Pressure solver");
+    pressure_solver.tolerance          = prm.get_double("Tolerance");
+    pressure_solver.maximum_iterations = prm.get_integer("Maximum iterations");
+    pressure_solver.initial_guess      = prm.get("Initial guess");
+    pressure_solver.on_failure         = prm.get("On non-convergence");
+    pressure_solver.preconditioner     = prm.get("Preconditioner");
+    prm.leave_subsection();
+    if (!(pressure_solver.tolerance > 0 && pressure_solver.tolerance < 1))
+      input_error(source, "Pressure solver", "Tolerance", "must lie in (0, 1)");
+
+    prm.enter_subsection("Shifting");
+    shifting.enable              = prm.get_bool("Enable");
+    shifting.coefficient         = prm.get_double("Coefficient");
+    shifting.tensile_coefficient = prm.get_double("Tensile coefficient");
+    shifting.tensile_exponent    = prm.get_double("Tensile exponent");
+    shifting.maximum_shift       = prm.get_double("Maximum shift");
+    prm.leave_subsection();
+    if (shifting.maximum_shift > 0.5)
+      input_error(source, "Shifting", "Maximum shift", "must be at most 0.5 (units of h)");
+
+    prm.enter_subsection("Output");
+    output.directory          = prm.get("Directory");
+    output.interval           = prm.get_double("Interval");
+    output.write_particles    = prm.get_bool("Write particles");
+    output.progress_interval  = prm.get_integer("Progress interval");
+    output.reference_solution = prm.get("Reference solution");
+    prm.leave_subsection();
+    require_positive(output.interval, source, "Output", "Interval");
+    if (output.directory.empty())
+      input_error(source, "Output", "Directory", "must not be empty");
+    if (output.directory == "output" || output.directory == "output/")
+      input_error(source, "Output", "Directory",
+                  "'output' is reserved (deal.II's test harness writes a file of that name); choose another name");
+  }
+} // namespace veisph

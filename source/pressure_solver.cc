@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/lac/solver_bicgstab.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <veisph/pressure_solver.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace veisph
+{
+  using namespace dealii;
+
+  struct PressureSolver::Implementation
+  {
+    MPI_Comm                         communicator;
+    Parameters::PressureSolver       parameters;
+    TrilinosWrappers::SparseMatrix   matrix;
+    TrilinosWrappers::MPI::Vector    solution, rhs, residual;
+    std::vector<types::global_dof_index> columns;
+    std::vector<double>                  values;
+    std::vector<std::pair<types::global_dof_index, double>> row_entries;
+  };
+
+
+
+  PressureSolver::PressureSolver(const MPI_Comm comm, const Parameters::PressureSolver &parameters)
+    : impl(std::make_unique<Implementation>())
+  {
+    impl->communicator = comm;
+    impl->parameters   = parameters;
+  }
+
+
+
+  PressureSolver::~PressureSolver() = default;
+
+
+
+  PressureSolver::Result
+  PressureSolver::solve(const NeighbourList &nl, const CandidateSet &candidates, const std::vector<unsigned int> &rows,
+                        const std::vector<unsigned int> &ids, const std::vector<double> &b, const bool pin,
+                        std::vector<double> &pressure, TimerOutput &timer)
+  {
+    const unsigned int n_local  = nl.n_particles();
+    const unsigned int n_global = Utilities::MPI::sum(n_local, impl->communicator);
+    const unsigned int offset   = n_local == 0 ? 0 : rows[0];
+    Result             result;
+
+    // the pinned particle: the smallest global id
+    unsigned int local_min = std::numeric_limits<unsigned int>::max();
+    for (unsigned int i = 0; i < n_local; ++i)
+      local_min = std::min(local_min, ids[i]);
+    const unsigned int pinned_id = pin ? Utilities::MPI::min(local_min, impl->communicator) :
+                                         std::numeric_limits<unsigned int>::max();
+
+    {
+      TimerOutput::Scope scope(timer, "pressure assembly");
+      IndexSet owned(n_global);
+      owned.add_range(offset, offset + n_local);
+      owned.compress();
+
+      std::vector<unsigned int> entries_per_row(n_local);
+      TrilinosWrappers::SparsityPattern sparsity(owned, impl->communicator);
+      impl->rhs.reinit(owned, impl->communicator);
+      impl->solution.reinit(owned, impl->communicator);
+
+      // assemble row by row into a merged (column, value) list
+      std::vector<std::vector<std::pair<types::global_dof_index, double>>> merged(n_local);
+      for (unsigned int i = 0; i < n_local; ++i)
+        {
+          auto &entries = merged[i];
+          double rhs_i   = b[i];
+          double diag    = 0;
+          entries.clear();
+          for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+            {
+              const unsigned int c = nl.neighbour[k];
+              const double       L = nl.L[k];
+              diag -= L;
+              entries.emplace_back(rows[candidates.source[c]], L);
+              rhs_i -= L * candidates.pressure_offset[c];
+            }
+          entries.emplace_back(rows[i], diag);
+          std::sort(entries.begin(), entries.end(),
+                    [](const auto &a, const auto &c) { return a.first < c.first; });
+          unsigned int m = 0;
+          for (unsigned int e = 0; e < entries.size(); ++e)
+            if (m > 0 && entries[m - 1].first == entries[e].first)
+              entries[m - 1].second += entries[e].second;
+            else
+              entries[m++] = entries[e];
+          entries.resize(m);
+          if (ids[i] == pinned_id)
+            {
+              double d = 0;
+              for (const auto &e : entries)
+                if (e.first == rows[i])
+                  d = e.second;
+              if (d == 0)
+                d = 1;
+              entries.assign(1, {rows[i], d});
+              rhs_i = 0;
+            }
+          impl->rhs[rows[i]] = rhs_i;
+          impl->solution[rows[i]] = pressure[i];
+          impl->columns.resize(entries.size());
+          for (unsigned int e = 0; e < entries.size(); ++e)
+            impl->columns[e] = entries[e].first;
+          sparsity.add_entries(rows[i], impl->columns.begin(), impl->columns.end());
+        }
+      sparsity.compress();
+      impl->matrix.reinit(sparsity);
+      for (unsigned int i = 0; i < n_local; ++i)
+        {
+          impl->columns.resize(merged[i].size());
+          impl->values.resize(merged[i].size());
+          for (unsigned int e = 0; e < merged[i].size(); ++e)
+            {
+              impl->columns[e] = merged[i][e].first;
+              impl->values[e]  = merged[i][e].second;
+            }
+          impl->matrix.set(rows[i], impl->columns.size(), impl->columns.data(), impl->values.data());
+        }
+      impl->matrix.compress(VectorOperation::insert);
+      impl->rhs.compress(VectorOperation::insert);
+      impl->solution.compress(VectorOperation::insert);
+    }
+
+    {
+      TimerOutput::Scope scope(timer, "pressure solve");
+      const double       b_norm = impl->rhs.l2_norm();
+      if (impl->parameters.initial_guess == "zero")
+        impl->solution = 0;
+      if (b_norm == 0)
+        {
+          impl->solution = 0;
+          result.iterations = 0;
+          result.residual   = 0;
+        }
+      else
+        {
+          SolverControl control(impl->parameters.maximum_iterations, impl->parameters.tolerance * b_norm, false,
+                                false);
+          SolverBicgstab<TrilinosWrappers::MPI::Vector> bicgstab(control);
+          TrilinosWrappers::PreconditionJacobi          jacobi;
+          jacobi.initialize(impl->matrix);
+          try
+            {
+              bicgstab.solve(impl->matrix, impl->solution, impl->rhs, jacobi);
+            }
+          catch (const SolverControl::NoConvergence &)
+            {
+              result.converged = false;
+            }
+          result.iterations = control.last_step();
+          impl->residual.reinit(impl->rhs, true);
+          impl->matrix.vmult(impl->residual, impl->solution);
+          impl->residual -= impl->rhs;
+          result.residual = impl->residual.l2_norm() / b_norm;
+          if (result.residual > impl->parameters.tolerance * 1.01)
+            result.converged = false;
+        }
+      for (unsigned int i = 0; i < n_local; ++i)
+        pressure[i] = impl->solution[rows[i]];
+    }
+    return result;
+  }
+} // namespace veisph

@@ -1,0 +1,647 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+
+#include <veisph/analytic.h>
+#include <veisph/candidates.h>
+#include <veisph/geometry.h>
+#include <veisph/kernel.h>
+#include <veisph/mirrors.h>
+#include <veisph/neighbour_list.h>
+#include <veisph/operators.h>
+#include <veisph/particle_system.h>
+#include <veisph/pressure_solver.h>
+#include <veisph/simulation.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace veisph
+{
+  using namespace dealii;
+
+  namespace
+  {
+    const std::map<std::string, double> constants{{"pi", numbers::PI}};
+
+    /** A FunctionParser of x, y, t for ';'-separated expressions. */
+    std::unique_ptr<FunctionParser<dim>>
+    make_function(const std::string &expressions, const unsigned int n_components)
+    {
+      auto f = std::make_unique<FunctionParser<dim>>(n_components);
+      f->initialize("x,y,t", Utilities::split_string_list(expressions, ';'), constants, true);
+      return f;
+    }
+
+    /** Write @p text to @p file atomically (temporary name, then rename). */
+    void
+    write_atomically(const std::string &file, const std::string &text)
+    {
+      const std::string tmp = file + ".tmp";
+      {
+        std::ofstream out(tmp);
+        out << text;
+        AssertThrow(out.good(), ExcMessage("Could not write " + tmp));
+      }
+      std::filesystem::rename(tmp, file);
+    }
+  } // namespace
+
+
+
+  struct Simulation::Implementation
+  {
+    Implementation(const MPI_Comm comm, const Parameters &prm)
+      : communicator(comm)
+      , rank(Utilities::MPI::this_mpi_process(comm))
+      , pcout(std::cout, rank == 0)
+      , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
+      , parameters(prm)
+      , kernel(Kernel::parse_type(prm.discretisation.kernel),
+               prm.discretisation.smoothing_length_ratio * prm.discretisation.particle_spacing)
+      , pressure_solver(comm, prm.pressure_solver)
+    {}
+
+    void setup(const std::string &original_input, const std::string &used_parameters);
+    void advance();
+    void write_statistics_row(const double wall);
+    void write_output();
+    double compute_time_step() const;
+    void reflect_escapees(std::vector<Point2> &x) const;
+
+    MPI_Comm           communicator;
+    unsigned int       rank;
+    ConditionalOStream pcout;
+    TimerOutput        timer;
+    Parameters         parameters;
+    Kernel             kernel;
+    PressureSolver     pressure_solver;
+
+    std::unique_ptr<FunctionParser<dim>>              body_force;
+    std::unique_ptr<FunctionParser<dim>>              initial_velocity;
+    std::unique_ptr<FunctionParser<dim>>              fluid_region;
+    std::vector<std::unique_ptr<FunctionParser<dim>>> patch_velocity;
+    bool                                              constant_force = false;
+    Vector2                                           force_value;
+
+    std::unique_ptr<Geometry>       geometry;
+    std::unique_ptr<ParticleSystem> particles;
+    PropertyLayout                  layout;
+    unsigned int                    velocity_offset = 0;
+    unsigned int                    pressure_offset = 0;
+
+    double       dx = 0, h = 0, volume = 0, viscosity = 0;
+    double       time = 0;
+    unsigned int step = 0;
+    unsigned int output_counter = 0;
+    double       next_output_time = 0;
+    bool         output_written_this_step = false;
+    Timer        wall_clock;
+
+    RealParticles  real;
+    CandidateSet   candidates;
+    NeighbourList  neighbours;
+    operators::LaplacianType laplacian_type = operators::LaplacianType::consistent;
+
+    // per step results for statistics
+    double       last_dt = 0;
+    PressureSolver::Result last_solve;
+    double       max_shift = 0;
+    unsigned int n_mirrors = 0;
+
+    // scratch
+    std::vector<Vector2> u_old, u_star, u_cand, delta_r, lap_u, grad_p, force_at;
+    std::vector<Matrix2> grad_u;
+    std::vector<double>  div_u, pressure, p_cand, ghost_buffer;
+    std::vector<Point2>  x_old;
+
+    std::ofstream                             statistics;
+    std::ofstream                             errors;
+    std::vector<std::pair<double, std::string>> pvd_records;
+  };
+
+
+
+  Simulation::Simulation(const MPI_Comm comm, const Parameters &parameters, const std::string &original_input,
+                         const std::string &used_parameters)
+    : impl(std::make_unique<Implementation>(comm, parameters))
+  {
+    impl->setup(original_input, used_parameters);
+  }
+
+
+
+  Simulation::~Simulation() = default;
+
+
+
+  void
+  Simulation::Implementation::setup(const std::string &original_input, const std::string &used_parameters)
+  {
+    const auto &prm = parameters;
+    dx              = prm.discretisation.particle_spacing;
+    h               = kernel.smoothing_length();
+    volume          = dx * dx;
+    viscosity       = 1.0 / prm.physics.reynolds_number();
+    laplacian_type  = operators::parse_laplacian(prm.discretisation.laplacian);
+
+    body_force       = make_function(prm.physics.body_force, 2);
+    initial_velocity = make_function(prm.initial_conditions.velocity, 2);
+    fluid_region     = make_function(prm.initial_conditions.fluid_region, 1);
+    {
+      const std::string &f = prm.physics.body_force;
+      constant_force       = f.find_first_of("xyt") == std::string::npos;
+      force_value          = Vector2({body_force->value(Point2(), 0), body_force->value(Point2(), 1)});
+    }
+
+    std::vector<PatchType> types;
+    for (const auto &t : prm.geometry.patch_types)
+      types.push_back(t == "wall" ? PatchType::wall : t == "periodic" ? PatchType::periodic : PatchType::open);
+    std::vector<std::function<double(const Point2 &, const double)>> velocities;
+    for (const auto &expression : prm.geometry.patch_velocities)
+      {
+        patch_velocity.push_back(make_function(expression, 1));
+        FunctionParser<dim> *f = patch_velocity.back().get();
+        velocities.emplace_back([f](const Point2 &x, const double t) {
+          f->set_time(t);
+          return f->value(x);
+        });
+      }
+    std::vector<Circle> circles;
+    for (const auto &c : prm.geometry.circles)
+      circles.push_back(Circle{Point2(c[0], c[1]), c[2], c[3]});
+    geometry = std::make_unique<Geometry>(prm.geometry.nodes, types, prm.geometry.periodic_partners, velocities,
+                                          circles, prm.source);
+    geometry->check_resolution(kernel.support_radius(), dx);
+
+    // output directory: created and tested on rank 0, the verdict shared
+    const std::string &dir = prm.output.directory;
+    int                ok  = 1;
+    std::string        why;
+    if (rank == 0)
+      {
+        try
+          {
+            std::filesystem::create_directories(dir);
+            std::ofstream probe(dir + "/.veisph-write-test");
+            ok = probe.good() ? 1 : 0;
+            probe.close();
+            std::filesystem::remove(dir + "/.veisph-write-test");
+          }
+        catch (const std::exception &e)
+          {
+            ok  = 0;
+            why = e.what();
+          }
+      }
+    ok = Utilities::MPI::broadcast(communicator, ok, 0);
+    AssertThrow(ok == 1, ExcMessage("Invalid input in " + prm.source +
+                                    ", subsection 'Output', entry 'Directory': cannot create or write the directory <" +
+                                    dir + "> " + why));
+    if (rank == 0)
+      {
+        write_atomically(dir + "/original.prm", original_input);
+        write_atomically(dir + "/used.prm", used_parameters);
+      }
+
+    velocity_offset = layout.add("velocity", 2, true);
+    pressure_offset = layout.add("pressure", 1, false);
+
+    particles = std::make_unique<ParticleSystem>(communicator, *geometry, dx, kernel.support_radius(),
+                                                 prm.discretisation.cell_width_factor, layout, prm.source);
+    const double clearance = 0.25 * dx;
+    particles->create_lattice(
+      [&](const Point2 &x) { return geometry->in_fluid(x, clearance) && fluid_region->value(x) > 0; },
+      [&](const Point2 &x, double *props) {
+        props[velocity_offset]     = initial_velocity->value(x, 0);
+        props[velocity_offset + 1] = initial_velocity->value(x, 1);
+        props[pressure_offset]     = 0;
+      });
+    AssertThrow(particles->n_global_particles() > 0,
+                ExcMessage("Invalid input in " + prm.source +
+                           ": no fluid particle was created; check 'Fluid region' and the geometry"));
+
+    const auto cells = particles->n_cells();
+    pcout << "veisph: case " << prm.source << "\n"
+          << "  particles " << particles->n_global_particles() << " on " << Utilities::MPI::n_mpi_processes(communicator)
+          << " rank(s), background cells " << cells[0] << " x " << cells[1] << "\n"
+          << "  dx = " << dx << ", h = " << h << " (" << prm.discretisation.kernel << " kernel, support "
+          << kernel.support_radius() << "), Laplacian " << prm.discretisation.laplacian << "\n"
+          << "  Re = " << prm.physics.reynolds_number() << ", Wi = " << prm.physics.weissenberg_number()
+          << ", beta = " << prm.physics.viscosity_ratio << ", model " << prm.physics.model
+          << " (kinematic viscosity " << viscosity << ")\n"
+          << "  output in " << dir << std::endl;
+
+    if (rank == 0)
+      {
+        statistics.open(dir + "/statistics.csv");
+        statistics << "step,time,dt,particles,ppe_iterations,ppe_residual,kinetic_energy,max_speed,max_shift,"
+                      "mirrors,wall_seconds\n";
+        statistics.flush();
+        if (prm.output.reference_solution != "none")
+          {
+            errors.open(dir + "/errors.csv");
+            errors << "time,velocity_l2_error,velocity_linf_error,kinetic_energy,kinetic_energy_exact\n";
+            errors.flush();
+          }
+      }
+
+    particles->sort();
+    particles->gather(real);
+    wall_clock.restart();
+  }
+
+
+
+  double
+  Simulation::Implementation::compute_time_step() const
+  {
+    double umax = 0, fmax = 0;
+    for (unsigned int i = 0; i < real.n_local; ++i)
+      {
+        const double *u = &real.properties[std::size_t(i) * layout.n_properties + velocity_offset];
+        umax            = std::max(umax, u[0] * u[0] + u[1] * u[1]);
+        if (!constant_force)
+          {
+            body_force->set_time(time);
+            const double fx = body_force->value(real.position[i], 0), fy = body_force->value(real.position[i], 1);
+            fmax = std::max(fmax, fx * fx + fy * fy);
+          }
+      }
+    if (constant_force)
+      fmax = force_value.norm_square();
+    umax = std::sqrt(Utilities::MPI::max(umax, communicator));
+    fmax = std::sqrt(Utilities::MPI::max(fmax, communicator));
+    const auto &t  = parameters.time;
+    double      dt = std::min(t.maximum_time_step, t.viscous_coefficient * h * h / viscosity);
+    dt             = std::min(dt, t.cfl_coefficient * h / std::max(umax, 1e-10));
+    if (fmax > 0)
+      dt = std::min(dt, t.force_coefficient * std::sqrt(h / fmax));
+    // land exactly on output times and the end time
+    const double next_stop = std::min(next_output_time, t.end_time);
+    if (next_stop - time < dt * (1 + 1e-9))
+      dt = next_stop - time;
+    else if (next_stop - time < 2 * dt)
+      dt = 0.5 * (next_stop - time);
+    return dt;
+  }
+
+
+
+  void
+  Simulation::Implementation::reflect_escapees(std::vector<Point2> &x) const
+  {
+    const double support = kernel.support_radius();
+    for (unsigned int i = 0; i < real.n_local; ++i)
+      {
+        for (const auto &patch : geometry->get_patches())
+          {
+            if (patch.type != PatchType::wall)
+              continue;
+            const Vector2 n = patch.normal();
+            const double  d = (x[i] - patch.a) * n;
+            const double  s = (x[i] - patch.a) * patch.tangent();
+            if (d < 0 && d > -support && s >= 0 && s <= patch.length())
+              x[i] -= 2 * d * n;
+          }
+        for (const auto &c : geometry->get_circles())
+          {
+            const Vector2 rel = x[i] - c.centre;
+            const double  rho = rel.norm();
+            const double  R   = std::abs(c.radius);
+            if ((c.radius > 0 && rho < R && rho > 0) || (c.radius < 0 && rho > R))
+              x[i] = c.centre + (2 * R - rho) / rho * rel;
+          }
+      }
+  }
+
+
+
+  void
+  Simulation::Implementation::advance()
+  {
+    const unsigned int np      = layout.n_properties;
+    const double       dt      = compute_time_step();
+    const double       support = kernel.support_radius();
+    const double       t_new   = time + dt;
+    last_dt                    = dt;
+
+    // 1. predicted positions r* = r^n + dt u^n, re-binned
+    {
+      TimerOutput::Scope scope(timer, "sort and ghosts");
+      std::vector<Point2> &x = real.position;
+      x.resize(real.n_local);
+      for (unsigned int i = 0; i < real.n_local; ++i)
+        {
+          const double *u = &real.properties[std::size_t(i) * np + velocity_offset];
+          x[i] += dt * Vector2({u[0], u[1]});
+        }
+      reflect_escapees(x);
+      real.properties.resize(std::size_t(real.n_local) * np);
+      particles->scatter(x, real.properties);
+      particles->sort();
+      particles->gather(real);
+    }
+    const unsigned int n_local = real.n_local;
+    const unsigned int n_real  = real.size();
+    u_old.resize(n_real);
+    for (unsigned int i = 0; i < n_real; ++i)
+      u_old[i] = Vector2({real.properties[std::size_t(i) * np + velocity_offset],
+                          real.properties[std::size_t(i) * np + velocity_offset + 1]});
+    x_old.resize(n_local);
+    for (unsigned int i = 0; i < n_local; ++i)
+      x_old[i] = real.position[i] - dt * u_old[i];
+
+    // 2. mirrors, periodic images, neighbour lists, corrections
+    {
+      TimerOutput::Scope scope(timer, "mirrors and neighbours");
+      candidates.reset(real.position, real.id, n_local);
+      body_force->set_time(t_new);
+      mirrors::add_mirrors(*geometry, support, t_new,
+                           [&](const Point2 &x) {
+                             if (constant_force)
+                               return force_value;
+                             return Vector2({body_force->value(x, 0), body_force->value(x, 1)});
+                           },
+                           candidates);
+      Point2 lo, hi;
+      if (n_local > 0)
+        {
+          lo = hi = real.position[0];
+          for (unsigned int i = 0; i < n_local; ++i)
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                lo[d] = std::min(lo[d], real.position[i][d]);
+                hi[d] = std::max(hi[d], real.position[i][d]);
+              }
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              lo[d] -= support;
+              hi[d] += support;
+            }
+          mirrors::add_periodic_images(*geometry, lo, hi, candidates);
+        }
+      n_mirrors = candidates.size() - n_real;
+      neighbours.build(candidates, kernel, volume);
+      operators::compute_corrections(neighbours, laplacian_type, h, parameters.discretisation.morris_regulariser);
+    }
+
+    // 3. shifting displacement from the r* configuration
+    {
+      TimerOutput::Scope scope(timer, "shifting");
+      delta_r.assign(n_local, Vector2());
+      double local_max = 0;
+      if (parameters.shifting.enable)
+        {
+          const auto & s    = parameters.shifting;
+          const double W_dx = kernel.value(dx);
+          const double D    = s.coefficient * h * h;
+          const double limit = s.maximum_shift * h;
+          const bool   four  = s.tensile_exponent == 4.0;
+          for (unsigned int i = 0; i < n_local; ++i)
+            {
+              Vector2 gc;
+              for (std::size_t k = neighbours.start[i]; k < neighbours.start[i + 1]; ++k)
+                {
+                  const double q  = neighbours.W[k] / W_dx;
+                  const double qn = four ? (q * q) * (q * q) : std::pow(q, s.tensile_exponent);
+                  gc += (1.0 + s.tensile_coefficient * qn) * neighbours.G[k];
+                }
+              Vector2      dr  = -D * gc;
+              const double len = dr.norm();
+              if (len > limit)
+                dr *= limit / len;
+              delta_r[i] = dr;
+              local_max  = std::max(local_max, dr.norm());
+            }
+        }
+      max_shift = Utilities::MPI::max(local_max, communicator);
+    }
+
+    // 4. predictor u* = u^n + dt nu lap u^n (+ u_s . grad u^n)
+    {
+      TimerOutput::Scope scope(timer, "operators");
+      candidates.expand_velocity(u_old, u_cand);
+      operators::laplacian(neighbours, u_cand, lap_u);
+      u_star.resize(n_real);
+      if (parameters.physics.ale_correction && parameters.shifting.enable)
+        operators::velocity_gradient(neighbours, u_cand, grad_u);
+      for (unsigned int i = 0; i < n_local; ++i)
+        {
+          u_star[i] = u_old[i] + dt * viscosity * lap_u[i];
+          if (parameters.physics.ale_correction && parameters.shifting.enable)
+            u_star[i] += grad_u[i] * delta_r[i];
+        }
+      ghost_buffer.resize(std::size_t(n_real) * 2);
+      for (unsigned int i = 0; i < n_local; ++i)
+        {
+          ghost_buffer[2 * i]     = u_star[i][0];
+          ghost_buffer[2 * i + 1] = u_star[i][1];
+        }
+      particles->update_ghosts(ghost_buffer, 2);
+      for (unsigned int i = n_local; i < n_real; ++i)
+        u_star[i] = Vector2({ghost_buffer[2 * i], ghost_buffer[2 * i + 1]});
+      candidates.expand_velocity(u_star, u_cand);
+      operators::divergence(neighbours, u_cand, div_u);
+      for (unsigned int i = 0; i < n_local; ++i)
+        div_u[i] /= dt;
+    }
+
+    // 5. pressure Poisson equation
+    pressure.resize(n_real);
+    for (unsigned int i = 0; i < n_local; ++i)
+      pressure[i] = real.properties[std::size_t(i) * np + pressure_offset];
+    last_solve = pressure_solver.solve(neighbours, candidates, real.row, real.id, div_u, !geometry->has_open_patches(),
+                                       pressure, timer);
+    if (!last_solve.converged)
+      {
+        std::ostringstream message;
+        message << "pressure solve did not converge at step " << step + 1 << ", t = " << t_new << ": "
+                << last_solve.iterations << " iterations, relative residual " << last_solve.residual
+                << " > tolerance " << parameters.pressure_solver.tolerance;
+        AssertThrow(parameters.pressure_solver.on_failure == "warn", ExcMessage(message.str()));
+        pcout << "Warning: " << message.str() << std::endl;
+      }
+
+    // 6. projection u^{n+1} = u* + dt (f - grad p), positions
+    {
+      TimerOutput::Scope scope(timer, "operators");
+      particles->update_ghosts(pressure, 1);
+      candidates.expand_pressure(pressure, p_cand);
+      operators::gradient(neighbours, p_cand, grad_p);
+      body_force->set_time(t_new);
+      for (unsigned int i = 0; i < n_local; ++i)
+        {
+          const Vector2 f = constant_force ? force_value :
+                                             Vector2({body_force->value(real.position[i], 0),
+                                                      body_force->value(real.position[i], 1)});
+          const Vector2 u_new = u_star[i] + dt * (f - grad_p[i]);
+          AssertThrow(std::isfinite(u_new[0]) && std::isfinite(u_new[1]),
+                      ExcMessage("Non-finite velocity at particle " + std::to_string(real.id[i]) + " at step " +
+                                 std::to_string(step + 1) + ", t = " + std::to_string(t_new)));
+          real.position[i] = x_old[i] + 0.5 * dt * (u_old[i] + u_new) + delta_r[i];
+          double *props                = &real.properties[std::size_t(i) * np];
+          props[velocity_offset]       = u_new[0];
+          props[velocity_offset + 1]   = u_new[1];
+          props[pressure_offset]       = pressure[i];
+        }
+      real.position.resize(n_local);
+      real.properties.resize(std::size_t(n_local) * np);
+      real.n_ghost = 0;
+      particles->scatter(real.position, real.properties);
+    }
+    time = t_new;
+    ++step;
+  }
+
+
+
+  void
+  Simulation::Implementation::write_statistics_row(const double wall)
+  {
+    const unsigned int np = layout.n_properties;
+    double             ke = 0, umax = 0;
+    for (unsigned int i = 0; i < real.n_local; ++i)
+      {
+        const double *u  = &real.properties[std::size_t(i) * np + velocity_offset];
+        const double  u2 = u[0] * u[0] + u[1] * u[1];
+        ke += 0.5 * volume * u2;
+        umax = std::max(umax, u2);
+      }
+    ke   = Utilities::MPI::sum(ke, communicator);
+    umax = std::sqrt(Utilities::MPI::max(umax, communicator));
+    const unsigned int n = particles->n_global_particles();
+    if (rank == 0)
+      {
+        statistics << step << ',' << std::setprecision(10) << time << ',' << last_dt << ',' << n << ','
+                   << last_solve.iterations << ',' << std::setprecision(4) << last_solve.residual << ','
+                   << std::setprecision(10) << ke << ',' << umax << ',' << std::setprecision(4) << max_shift << ','
+                   << Utilities::MPI::sum(n_mirrors, MPI_COMM_SELF) << ',' << std::setprecision(6) << wall << '\n';
+        statistics.flush();
+      }
+    if (step % parameters.output.progress_interval == 0)
+      pcout << "step " << std::setw(7) << step << "  t = " << std::setprecision(6) << std::setw(10) << time
+            << "  dt = " << std::setprecision(4) << last_dt << "  particles " << n << "  ppe " << last_solve.iterations
+            << " (" << std::setprecision(2) << last_solve.residual << ")  wall " << std::setprecision(4) << wall
+            << " s" << std::endl;
+  }
+
+
+
+  void
+  Simulation::Implementation::write_output()
+  {
+    TimerOutput::Scope scope(timer, "output");
+    const auto &       prm = parameters;
+    if (prm.output.write_particles)
+      {
+        const std::string pvtu = particles->write_output(prm.output.directory, output_counter);
+        pvd_records.emplace_back(time, pvtu);
+        if (rank == 0)
+          {
+            std::ostringstream pvd;
+            DataOutBase::write_pvd_record(pvd, pvd_records);
+            write_atomically(prm.output.directory + "/solution.pvd", pvd.str());
+          }
+      }
+    ++output_counter;
+
+    if (prm.output.reference_solution != "none")
+      {
+        const unsigned int np = layout.n_properties;
+        double             e2 = 0, a2 = 0, emax = 0, amax = 0, ke = 0, ke_exact = 0;
+        const double       y0 = geometry->lower()[1];
+        const double       H  = geometry->upper()[1] - y0;
+        // wall speeds along x of the bottom and top walls (plane Couette)
+        double ub = 0, ut = 0;
+        for (const auto &patch : geometry->get_patches())
+          if (patch.type == PatchType::wall && std::abs(patch.tangent()[1]) < 1e-12)
+            {
+              const Point2 mid = patch.a + 0.5 * (patch.b - patch.a);
+              const double speed = patch.tangential_velocity(mid, time) * patch.tangent()[0];
+              if (std::abs(mid[1] - y0) < 1e-12)
+                ub = speed;
+              else
+                ut = speed;
+            }
+        for (unsigned int i = 0; i < real.n_local; ++i)
+          {
+            const Point2 &x = real.position[i];
+            const double *u = &real.properties[std::size_t(i) * np + velocity_offset];
+            Vector2       ua;
+            if (prm.output.reference_solution == "taylor green")
+              ua = analytic::taylor_green(x, time, viscosity);
+            else if (prm.output.reference_solution == "poiseuille")
+              ua[0] = analytic::poiseuille(x[1], time, y0, H, force_value[0], viscosity);
+            else
+              ua[0] = analytic::plane_couette(x[1], time, y0, H, ub, ut, viscosity);
+            const Vector2 err = Vector2({u[0], u[1]}) - ua;
+            e2 += err.norm_square();
+            a2 += ua.norm_square();
+            emax = std::max(emax, err.norm());
+            amax = std::max(amax, ua.norm());
+            ke += 0.5 * volume * (u[0] * u[0] + u[1] * u[1]);
+            ke_exact += 0.5 * volume * ua.norm_square();
+          }
+        e2       = Utilities::MPI::sum(e2, communicator);
+        a2       = Utilities::MPI::sum(a2, communicator);
+        emax     = Utilities::MPI::max(emax, communicator);
+        amax     = Utilities::MPI::max(amax, communicator);
+        ke       = Utilities::MPI::sum(ke, communicator);
+        ke_exact = Utilities::MPI::sum(ke_exact, communicator);
+        if (rank == 0)
+          {
+            errors << std::setprecision(10) << time << ',' << std::setprecision(6)
+                   << (a2 > 0 ? std::sqrt(e2 / a2) : std::sqrt(e2)) << ',' << (amax > 0 ? emax / amax : emax) << ','
+                   << std::setprecision(10) << ke << ',' << ke_exact << '\n';
+            errors.flush();
+          }
+      }
+  }
+
+
+
+  void
+  Simulation::run()
+  {
+    auto &      s   = *impl;
+    const auto &prm = s.parameters;
+    s.next_output_time = 0;
+    s.write_statistics_row(0);
+    s.write_output();
+    s.next_output_time = prm.output.interval;
+    while (s.time < prm.time.end_time * (1 - 1e-12) && (prm.time.maximum_steps == 0 || s.step < prm.time.maximum_steps))
+      {
+        s.advance();
+        s.write_statistics_row(s.wall_clock.wall_time());
+        if (s.time >= s.next_output_time * (1 - 1e-12))
+          {
+            s.write_output();
+            while (s.next_output_time <= s.time * (1 + 1e-12))
+              s.next_output_time += prm.output.interval;
+          }
+      }
+    s.pcout << "finished: " << s.step << " steps to t = " << s.time << " in " << s.wall_clock.wall_time()
+            << " s wall time" << std::endl;
+    s.timer.print_summary();
+    const auto wall  = s.timer.get_summary_data(TimerOutput::total_wall_time);
+    const auto calls = s.timer.get_summary_data(TimerOutput::n_calls);
+    if (s.rank == 0)
+      {
+        std::ostringstream csv;
+        csv << "section,calls,wall_seconds\n";
+        for (const auto &entry : wall)
+          csv << entry.first << ',' << calls.at(entry.first) << ',' << entry.second << '\n';
+        write_atomically(prm.output.directory + "/timing.csv", csv.str());
+      }
+  }
+} // namespace veisph

@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: LGPL-2.1-or-later
+SET(TEST_LIBRARIES veisph-core)
+SET(TEST_TARGET veisph)
+SET(TEST_TIME_LIMIT 600)
+DEAL_II_PICKUP_TESTS()
