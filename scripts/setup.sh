@@ -1,6 +1,7 @@
 #!/bin/bash
 # SPDX-License-Identifier: LGPL-2.1-or-later
-# Installs veisph's dependencies from Debian's archive, configures a Release build in build/ and builds it.
+# Installs veisph's dependencies from Debian's archive, configures a Release build in build/,
+# builds it and runs the embedded default case (output in veisph-default/).
 # Usage: bash scripts/setup.sh        (as root on Debian 12; idempotent)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,3 +20,7 @@ fi
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.ccache}"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$(nproc)"
+
+# the embedded default case (a short Newtonian Poiseuille channel), as a smoke test
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+build/veisph

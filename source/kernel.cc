@@ -103,6 +103,45 @@ namespace veisph
 
 
 
+  void
+  Kernel::value_and_derivative(const double r, double &w, double &dw) const
+  {
+    const double q = r * inv_h;
+    const double c = normalisation * inv_h;
+    switch (type)
+      {
+        case Type::quintic:
+          {
+            const double a = 3.0 - q, b = 2.0 - q, e = 1.0 - q;
+            const double a4 = pow4(a), b4 = pow4(b), e4 = pow4(e);
+            if (q < 1.0)
+              {
+                w  = normalisation * (a4 * a - 6.0 * b4 * b + 15.0 * e4 * e);
+                dw = c * (-5.0 * a4 + 30.0 * b4 - 75.0 * e4);
+              }
+            else if (q < 2.0)
+              {
+                w  = normalisation * (a4 * a - 6.0 * b4 * b);
+                dw = c * (-5.0 * a4 + 30.0 * b4);
+              }
+            else if (q < 3.0)
+              {
+                w  = normalisation * a4 * a;
+                dw = c * (-5.0 * a4);
+              }
+            else
+              w = dw = 0;
+            return;
+          }
+        case Type::wendland_c2:
+          w  = value(r);
+          dw = derivative(r);
+          return;
+      }
+  }
+
+
+
   Kernel::Type
   Kernel::parse_type(const std::string &name)
   {

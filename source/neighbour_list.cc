@@ -25,8 +25,10 @@ namespace veisph
     if (n_local == 0)
       return;
 
-    // bins of side 'support' over the bounding box of the owned particles,
-    // extended by one support; candidates outside are never neighbours
+    // Bins of side 'support' on a grid anchored at the origin, so that the
+    // bins around a particle are the same on every rank; within a bin the
+    // candidates are ordered by key. Scanning the 3x3 bins in a fixed order
+    // then visits neighbours in a partition-independent order.
     Point2 lo = candidates.position[0], hi = candidates.position[0];
     for (unsigned int i = 0; i < n_local; ++i)
       for (unsigned int d = 0; d < dim; ++d)
@@ -34,75 +36,77 @@ namespace veisph
           lo[d] = std::min(lo[d], candidates.position[i][d]);
           hi[d] = std::max(hi[d], candidates.position[i][d]);
         }
+    const double inv = 1.0 / support;
+    long         b_lo[2], b_hi[2];
     for (unsigned int d = 0; d < dim; ++d)
       {
-        lo[d] -= support;
-        hi[d] += support;
+        b_lo[d] = static_cast<long>(std::floor(lo[d] * inv)) - 1;
+        b_hi[d] = static_cast<long>(std::floor(hi[d] * inv)) + 1;
       }
-    const unsigned int nx = static_cast<unsigned int>((hi[0] - lo[0]) / support) + 1;
-    const unsigned int ny = static_cast<unsigned int>((hi[1] - lo[1]) / support) + 1;
+    const unsigned int nx = b_hi[0] - b_lo[0] + 1;
+    const unsigned int ny = b_hi[1] - b_lo[1] + 1;
     AssertThrow(static_cast<double>(nx) * ny < 4e9, dealii::ExcMessage("Neighbour-search grid too large."));
-    const double inv = 1.0 / support;
 
-    const unsigned int n_cand = candidates.size();
-    std::vector<unsigned int> bin_of(n_cand);
-    bin_start.assign(nx * ny + 1, 0);
+    const unsigned int n_cand  = candidates.size();
     const unsigned int outside = nx * ny;
+    bin_of.resize(n_cand);
+    bin_start.assign(nx * ny + 1, 0);
     for (unsigned int c = 0; c < n_cand; ++c)
       {
-        const Point2 &x = candidates.position[c];
-        if (x[0] < lo[0] || x[0] > hi[0] || x[1] < lo[1] || x[1] > hi[1])
+        const Point2 &x  = candidates.position[c];
+        const long    bx = static_cast<long>(std::floor(x[0] * inv)) - b_lo[0];
+        const long    by = static_cast<long>(std::floor(x[1] * inv)) - b_lo[1];
+        if (bx < 0 || by < 0 || bx >= static_cast<long>(nx) || by >= static_cast<long>(ny))
           {
             bin_of[c] = outside;
             continue;
           }
-        const unsigned int bx = std::min(nx - 1, static_cast<unsigned int>((x[0] - lo[0]) * inv));
-        const unsigned int by = std::min(ny - 1, static_cast<unsigned int>((x[1] - lo[1]) * inv));
-        bin_of[c]             = bx + nx * by;
+        bin_of[c] = bx + nx * by;
         ++bin_start[bin_of[c] + 1];
       }
     for (unsigned int b = 0; b < nx * ny; ++b)
       bin_start[b + 1] += bin_start[b];
     bin_entries.resize(bin_start[nx * ny]);
     {
-      std::vector<unsigned int> fill(bin_start.begin(), bin_start.end() - 1);
+      fill.assign(bin_start.begin(), bin_start.end() - 1);
       for (unsigned int c = 0; c < n_cand; ++c)
         if (bin_of[c] != outside)
           bin_entries[fill[bin_of[c]]++] = c;
+      for (unsigned int b = 0; b < nx * ny; ++b)
+        std::sort(bin_entries.begin() + bin_start[b], bin_entries.begin() + bin_start[b + 1],
+                  [&](const unsigned int a, const unsigned int c) { return candidates.key[a] < candidates.key[c]; });
     }
 
+    neighbour.reserve(std::size_t(n_local) * 48);
+    r.reserve(neighbour.capacity());
+    W.reserve(neighbour.capacity());
+    G.reserve(neighbour.capacity());
     for (unsigned int i = 0; i < n_local; ++i)
       {
         const Point2 &     xi = candidates.position[i];
         const unsigned int bx = bin_of[i] % nx;
         const unsigned int by = bin_of[i] / nx;
-        scratch.clear();
-        for (unsigned int yy = (by > 0 ? by - 1 : 0); yy <= std::min(ny - 1, by + 1); ++yy)
-          for (unsigned int xx = (bx > 0 ? bx - 1 : 0); xx <= std::min(nx - 1, bx + 1); ++xx)
+        for (unsigned int yy = by - 1; yy <= by + 1; ++yy)
+          for (unsigned int xx = bx - 1; xx <= bx + 1; ++xx)
             {
               const unsigned int b = xx + nx * yy;
               for (unsigned int e = bin_start[b]; e < bin_start[b + 1]; ++e)
                 {
-                  const unsigned int j = bin_entries[e];
-                  if (j == i)
-                    continue;
-                  const Vector2 rij = xi - candidates.position[j];
-                  const double  d2  = rij.norm_square();
+                  const unsigned int j   = bin_entries[e];
+                  const Vector2      rij = xi - candidates.position[j];
+                  const double       d2  = rij.norm_square();
                   if (d2 <= s2 && d2 > 0)
-                    scratch.emplace_back(candidates.key[j], j);
+                    {
+                      const double dist = std::sqrt(d2);
+                      double       w, dw;
+                      kernel.value_and_derivative(dist, w, dw);
+                      neighbour.push_back(j);
+                      r.push_back(rij);
+                      W.push_back(w);
+                      G.push_back((volume * dw / dist) * rij);
+                    }
                 }
             }
-        std::sort(scratch.begin(), scratch.end());
-        for (const auto &entry : scratch)
-          {
-            const unsigned int j    = entry.second;
-            const Vector2      rij  = xi - candidates.position[j];
-            const double       dist = rij.norm();
-            neighbour.push_back(j);
-            r.push_back(rij);
-            W.push_back(kernel.value(dist));
-            G.push_back((volume * kernel.derivative(dist) / dist) * rij);
-          }
         start[i + 1] = neighbour.size();
       }
     Gc.resize(neighbour.size());

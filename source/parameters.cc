@@ -166,7 +166,9 @@ namespace veisph
                         "Start from the previous step's pressure or from zero (the reference).");
       prm.declare_entry("On non-convergence", "stop", Patterns::Selection("stop|warn"),
                         "What a pressure solve that misses the tolerance does.");
-      prm.declare_entry("Preconditioner", "jacobi", Patterns::Selection("jacobi"), "Preconditioner of BiCGStab.");
+      prm.declare_entry("Preconditioner", "jacobi", Patterns::Selection("jacobi|amg"),
+                        "Preconditioner of BiCGStab: point Jacobi (the reference's choice) or Trilinos ML "
+                        "algebraic multigrid.");
     }
     prm.leave_subsection();
 

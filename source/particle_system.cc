@@ -17,6 +17,8 @@
 #include <veisph/particle_system.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 namespace veisph
 {
@@ -380,7 +382,36 @@ namespace veisph
         }
     Particles::DataOut<dim> out;
     out.build_patches(impl->handler, names, interpretation);
-    return out.write_vtu_with_pvtu_record(directory + "/", "solution", counter, impl->communicator, 5, 0);
+
+    // solution-NNNNN.R.vtu per rank and solution-NNNNN.pvtu, each written
+    // under a temporary name and renamed, so a file is complete or absent
+    const unsigned int rank    = Utilities::MPI::this_mpi_process(impl->communicator);
+    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(impl->communicator);
+    const std::string  base    = "solution-" + Utilities::int_to_string(counter, 5);
+    {
+      const std::string name = directory + "/" + base + "." + Utilities::int_to_string(rank) + ".vtu";
+      {
+        std::ofstream file(name + ".tmp");
+        out.write_vtu(file);
+        AssertThrow(file.good(), ExcMessage("Could not write " + name));
+      }
+      std::filesystem::rename(name + ".tmp", name);
+    }
+    MPI_Barrier(impl->communicator);
+    const std::string pvtu = base + ".pvtu";
+    if (rank == 0)
+      {
+        std::vector<std::string> pieces;
+        for (unsigned int r = 0; r < n_ranks; ++r)
+          pieces.push_back(base + "." + Utilities::int_to_string(r) + ".vtu");
+        {
+          std::ofstream file(directory + "/" + pvtu + ".tmp");
+          out.write_pvtu_record(file, pieces);
+          AssertThrow(file.good(), ExcMessage("Could not write " + pvtu));
+        }
+        std::filesystem::rename(directory + "/" + pvtu + ".tmp", directory + "/" + pvtu);
+      }
+    return pvtu;
   }
 
 

@@ -27,9 +27,14 @@ namespace veisph
     Parameters::PressureSolver       parameters;
     TrilinosWrappers::SparseMatrix   matrix;
     TrilinosWrappers::MPI::Vector    solution, rhs, residual;
-    std::vector<types::global_dof_index> columns;
-    std::vector<double>                  values;
+    TrilinosWrappers::PreconditionJacobi jacobi;
+    TrilinosWrappers::PreconditionAMG    amg;
     std::vector<std::pair<types::global_dof_index, double>> row_entries;
+    std::vector<types::global_dof_index> flat_columns, previous_columns;
+    std::vector<double>                  flat_values, rhs_values;
+    std::vector<std::size_t>             row_start, previous_row_start;
+    unsigned int                         previous_offset = 0, previous_n_global = 0;
+    unsigned int                         n_structure_rebuilds = 0;
   };
 
 
@@ -66,20 +71,18 @@ namespace veisph
 
     {
       TimerOutput::Scope scope(timer, "pressure assembly");
-      IndexSet owned(n_global);
-      owned.add_range(offset, offset + n_local);
-      owned.compress();
-
-      std::vector<unsigned int> entries_per_row(n_local);
-      TrilinosWrappers::SparsityPattern sparsity(owned, impl->communicator);
-      impl->rhs.reinit(owned, impl->communicator);
-      impl->solution.reinit(owned, impl->communicator);
-
-      // assemble row by row into a merged (column, value) list
-      std::vector<std::vector<std::pair<types::global_dof_index, double>>> merged(n_local);
+      // rows merged into flat (column, value) arrays: neighbours that share a
+      // source particle (mirrors, periodic images) add into one column
+      auto &cols = impl->flat_columns;
+      auto &vals = impl->flat_values;
+      auto &row_start = impl->row_start;
+      cols.clear();
+      vals.clear();
+      row_start.assign(n_local + 1, 0);
+      impl->rhs_values.resize(n_local);
       for (unsigned int i = 0; i < n_local; ++i)
         {
-          auto &entries = merged[i];
+          auto &entries = impl->row_entries;
           double rhs_i   = b[i];
           double diag    = 0;
           entries.clear();
@@ -112,25 +115,44 @@ namespace veisph
               entries.assign(1, {rows[i], d});
               rhs_i = 0;
             }
-          impl->rhs[rows[i]] = rhs_i;
-          impl->solution[rows[i]] = pressure[i];
-          impl->columns.resize(entries.size());
-          for (unsigned int e = 0; e < entries.size(); ++e)
-            impl->columns[e] = entries[e].first;
-          sparsity.add_entries(rows[i], impl->columns.begin(), impl->columns.end());
+          impl->rhs_values[i] = rhs_i;
+          for (const auto &e : entries)
+            {
+              cols.push_back(e.first);
+              vals.push_back(e.second);
+            }
+          row_start[i + 1] = cols.size();
         }
-      sparsity.compress();
-      impl->matrix.reinit(sparsity);
+
+      // rebuild the Trilinos structure only when some row's columns changed
+      int changed = (cols != impl->previous_columns || row_start != impl->previous_row_start ||
+                     offset != impl->previous_offset || n_global != impl->previous_n_global) ? 1 : 0;
+      changed     = Utilities::MPI::max(changed, impl->communicator);
+      if (changed)
+        {
+          IndexSet owned(n_global);
+          owned.add_range(offset, offset + n_local);
+          owned.compress();
+          TrilinosWrappers::SparsityPattern sparsity(owned, impl->communicator);
+          for (unsigned int i = 0; i < n_local; ++i)
+            sparsity.add_entries(rows[i], cols.begin() + row_start[i], cols.begin() + row_start[i + 1], true);
+          sparsity.compress();
+          impl->matrix.reinit(sparsity);
+          impl->rhs.reinit(owned, impl->communicator);
+          impl->solution.reinit(owned, impl->communicator);
+          impl->residual.reinit(owned, impl->communicator);
+          impl->previous_columns   = cols;
+          impl->previous_row_start = row_start;
+          impl->previous_offset    = offset;
+          impl->previous_n_global  = n_global;
+          ++impl->n_structure_rebuilds;
+        }
       for (unsigned int i = 0; i < n_local; ++i)
         {
-          impl->columns.resize(merged[i].size());
-          impl->values.resize(merged[i].size());
-          for (unsigned int e = 0; e < merged[i].size(); ++e)
-            {
-              impl->columns[e] = merged[i][e].first;
-              impl->values[e]  = merged[i][e].second;
-            }
-          impl->matrix.set(rows[i], impl->columns.size(), impl->columns.data(), impl->values.data());
+          impl->matrix.set(rows[i], row_start[i + 1] - row_start[i], cols.data() + row_start[i],
+                           vals.data() + row_start[i], false);
+          impl->rhs[rows[i]]      = impl->rhs_values[i];
+          impl->solution[rows[i]] = pressure[i];
         }
       impl->matrix.compress(VectorOperation::insert);
       impl->rhs.compress(VectorOperation::insert);
@@ -153,18 +175,29 @@ namespace veisph
           SolverControl control(impl->parameters.maximum_iterations, impl->parameters.tolerance * b_norm, false,
                                 false);
           SolverBicgstab<TrilinosWrappers::MPI::Vector> bicgstab(control);
-          TrilinosWrappers::PreconditionJacobi          jacobi;
-          jacobi.initialize(impl->matrix);
           try
             {
-              bicgstab.solve(impl->matrix, impl->solution, impl->rhs, jacobi);
+              if (impl->parameters.preconditioner == "amg")
+                {
+                  TrilinosWrappers::PreconditionAMG::AdditionalData data;
+                  data.elliptic              = true;
+                  data.higher_order_elements = false;
+                  data.smoother_sweeps       = 2;
+                  data.aggregation_threshold = 0.02;
+                  impl->amg.initialize(impl->matrix, data);
+                  bicgstab.solve(impl->matrix, impl->solution, impl->rhs, impl->amg);
+                }
+              else
+                {
+                  impl->jacobi.initialize(impl->matrix);
+                  bicgstab.solve(impl->matrix, impl->solution, impl->rhs, impl->jacobi);
+                }
             }
           catch (const SolverControl::NoConvergence &)
             {
               result.converged = false;
             }
           result.iterations = control.last_step();
-          impl->residual.reinit(impl->rhs, true);
           impl->matrix.vmult(impl->residual, impl->solution);
           impl->residual -= impl->rhs;
           result.residual = impl->residual.l2_norm() / b_norm;

@@ -601,7 +601,8 @@ namespace veisph
         if (rank == 0)
           {
             errors << std::setprecision(10) << time << ',' << std::setprecision(6)
-                   << (a2 > 0 ? std::sqrt(e2 / a2) : std::sqrt(e2)) << ',' << (amax > 0 ? emax / amax : emax) << ','
+                   << (a2 > 1e-16 ? std::sqrt(e2 / a2) : std::sqrt(e2)) << ','
+                   << (amax > 1e-10 ? emax / amax : emax) << ','
                    << std::setprecision(10) << ke << ',' << ke_exact << '\n';
             errors.flush();
           }

@@ -37,6 +37,10 @@ namespace veisph
     double
     derivative(const double r) const;
 
+    /** Both W(r) and dW/dr in one evaluation. */
+    void
+    value_and_derivative(const double r, double &w, double &dw) const;
+
     /** Radius beyond which W vanishes. */
     double
     support_radius() const

@@ -55,9 +55,10 @@ namespace veisph
     std::vector<double>       L;
 
   private:
+    std::vector<unsigned int> bin_of;
     std::vector<unsigned int> bin_start;
     std::vector<unsigned int> bin_entries;
-    std::vector<std::pair<std::uint64_t, unsigned int>> scratch;
+    std::vector<unsigned int> fill;
   };
 } // namespace veisph
 

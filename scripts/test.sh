@@ -1,0 +1,9 @@
+#!/bin/bash
+# SPDX-License-Identifier: LGPL-2.1-or-later
+# Runs the whole test suite (ctest) in build/. Extra arguments go to ctest,
+# e.g. `bash scripts/test.sh -L quick` or `-R neighbours`.
+set -euo pipefail
+cd "$(dirname "$0")/../build"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+export CCACHE_DIR="${CCACHE_DIR:-$HOME/.ccache}"
+ctest -j "$(nproc)" --output-on-failure "$@"
