@@ -49,7 +49,8 @@ namespace veisph
       double       u = ub + (ut - ub) * e;
       for (unsigned int n = 1; n <= 20000; ++n)
         {
-          const double decay = std::exp(-n * n * PI * PI * nu * t / (H * H));
+          const double nn    = static_cast<double>(n) * n;
+          const double decay = std::exp(-nn * PI * PI * nu * t / (H * H));
           if (decay < 1e-18)
             break;
           const double bn = -(2.0 / (n * PI)) * (ub - ((n % 2 == 0) ? 1.0 : -1.0) * ut);

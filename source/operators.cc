@@ -151,6 +151,18 @@ namespace veisph
 
 
     void
+    morris_weights(const NeighbourList &nl, const double h, const double morris_regulariser,
+                   std::vector<double> &weights)
+    {
+      const double eta_h2 = morris_regulariser * h * h;
+      weights.resize(nl.n_pairs());
+      for (std::size_t k = 0; k < nl.n_pairs(); ++k)
+        weights[k] = -2.0 * (nl.r[k] * nl.G[k]) / (nl.r[k].norm_square() + eta_h2);
+    }
+
+
+
+    void
     gradient(const NeighbourList &nl, const std::vector<double> &phi, std::vector<Vector2> &grad)
     {
       const unsigned int n = nl.n_particles();

@@ -103,9 +103,12 @@ namespace veisph
       prm.declare_entry("Kernel", "quintic", Patterns::Selection(Kernel::pattern_names()),
                         "Smoothing kernel: quintic spline (support 3h, the reference's) or Wendland C2 (support 2h).");
       prm.declare_entry("Laplacian", "consistent", Patterns::Selection("morris|consistent"),
-                        "Discrete Laplacian for viscosity and the pressure Poisson equation: 'morris' (the "
+                        "Discrete Laplacian of the viscous term: 'morris' (the "
                         "reference's regularised form, biased) or 'consistent' (weighted least-squares, exact for "
                         "quadratic fields).");
+      prm.declare_entry("Pressure Laplacian", "morris", Patterns::Selection("morris|consistent|same"),
+                        "Discrete Laplacian of the pressure Poisson equation: 'morris' (symmetric, keeps the "
+                        "projection energy-stable), 'consistent', or 'same' as the viscous 'Laplacian'.");
       prm.declare_entry("Morris regulariser", "0.01", Patterns::Double(0),
                         "eta in L_ij = -2 r.G/(r^2 + eta h^2) of the Morris Laplacian (0.01 in the reference).");
       prm.declare_entry("Cell width factor", "0", Patterns::Integer(0),
@@ -191,6 +194,11 @@ namespace veisph
       prm.declare_entry("Reference solution", "none",
                         Patterns::Selection("none|taylor green|poiseuille|plane couette"),
                         "Analytic solution to compare with at every output time (errors.csv).");
+      prm.declare_entry("Error bound", "0", Patterns::Double(0),
+                        "If > 0: the run fails unless the velocity L-infinity error (relative to the analytic maximum "
+                        "speed) stays at most this at every output time after t = 0.");
+      prm.declare_entry("Test mode", "false", Patterns::Bool(),
+                        "Deterministic screen output for regression tests: no timings, errors printed to 2 digits.");
     }
     prm.leave_subsection();
   }
@@ -220,6 +228,9 @@ namespace veisph
     discretisation.smoothing_length_ratio = prm.get_double("Smoothing length ratio");
     discretisation.kernel                 = prm.get("Kernel");
     discretisation.laplacian              = prm.get("Laplacian");
+    discretisation.pressure_laplacian     = prm.get("Pressure Laplacian");
+    if (discretisation.pressure_laplacian == "same")
+      discretisation.pressure_laplacian = discretisation.laplacian;
     discretisation.morris_regulariser     = prm.get_double("Morris regulariser");
     discretisation.cell_width_factor      = prm.get_integer("Cell width factor");
     prm.leave_subsection();
@@ -308,7 +319,11 @@ namespace veisph
     output.write_particles    = prm.get_bool("Write particles");
     output.progress_interval  = prm.get_integer("Progress interval");
     output.reference_solution = prm.get("Reference solution");
+    output.error_bound        = prm.get_double("Error bound");
+    output.test_mode          = prm.get_bool("Test mode");
     prm.leave_subsection();
+    if (output.error_bound > 0 && output.reference_solution == "none")
+      input_error(source, "Output", "Error bound", "needs a 'Reference solution' other than none");
     require_positive(output.interval, source, "Output", "Interval");
     if (output.directory.empty())
       input_error(source, "Output", "Directory", "must not be empty");

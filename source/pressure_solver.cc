@@ -53,7 +53,7 @@ namespace veisph
 
 
   PressureSolver::Result
-  PressureSolver::solve(const NeighbourList &nl, const CandidateSet &candidates, const std::vector<unsigned int> &rows,
+  PressureSolver::solve(const NeighbourList &nl, const std::vector<double> &weights, const CandidateSet &candidates, const std::vector<unsigned int> &rows,
                         const std::vector<unsigned int> &ids, const std::vector<double> &b, const bool pin,
                         std::vector<double> &pressure, TimerOutput &timer)
   {
@@ -89,7 +89,7 @@ namespace veisph
           for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
             {
               const unsigned int c = nl.neighbour[k];
-              const double       L = nl.L[k];
+              const double       L = weights[k];
               diag -= L;
               entries.emplace_back(rows[candidates.source[c]], L);
               rhs_i -= L * candidates.pressure_offset[c];
@@ -122,6 +122,22 @@ namespace veisph
               vals.push_back(e.second);
             }
           row_start[i + 1] = cols.size();
+        }
+
+      // Without a Dirichlet part the system is singular with the constants as
+      // null space: remove the mean of the right-hand side (after the mirror
+      // terms) so that it is compatible (exactly for a symmetric matrix, to
+      // truncation error otherwise), then pin one particle.
+      if (pin)
+        {
+          double sum = 0;
+          for (unsigned int i = 0; i < n_local; ++i)
+            if (ids[i] != pinned_id)
+              sum += impl->rhs_values[i];
+          const double mean = Utilities::MPI::sum(sum, impl->communicator) / std::max(1u, n_global - 1);
+          for (unsigned int i = 0; i < n_local; ++i)
+            if (ids[i] != pinned_id)
+              impl->rhs_values[i] -= mean;
         }
 
       // rebuild the Trilinos structure only when some row's columns changed

@@ -121,12 +121,13 @@ namespace veisph
     // scratch
     std::vector<Vector2> u_old, u_star, u_cand, delta_r, lap_u, grad_p, force_at;
     std::vector<Matrix2> grad_u;
-    std::vector<double>  div_u, pressure, p_cand, ghost_buffer;
+    std::vector<double>  div_u, pressure, p_cand, ghost_buffer, pressure_weights;
     std::vector<Point2>  x_old;
 
     std::ofstream                             statistics;
     std::ofstream                             errors;
     std::vector<std::pair<double, std::string>> pvd_records;
+    double                                    max_linf_error = 0;
   };
 
 
@@ -141,6 +142,22 @@ namespace veisph
 
 
   Simulation::~Simulation() = default;
+
+
+
+  void
+  Simulation::get_state(std::vector<unsigned int> &ids, std::vector<Point2> &positions,
+                        std::vector<Vector2> &velocities) const
+  {
+    const auto &       s  = *impl;
+    const unsigned int np = s.layout.n_properties;
+    ids.assign(s.real.id.begin(), s.real.id.begin() + s.real.n_local);
+    positions.assign(s.real.position.begin(), s.real.position.begin() + s.real.n_local);
+    velocities.resize(s.real.n_local);
+    for (unsigned int i = 0; i < s.real.n_local; ++i)
+      velocities[i] = Vector2({s.real.properties[std::size_t(i) * np + s.velocity_offset],
+                               s.real.properties[std::size_t(i) * np + s.velocity_offset + 1]});
+  }
 
 
 
@@ -231,11 +248,15 @@ namespace veisph
                            ": no fluid particle was created; check 'Fluid region' and the geometry"));
 
     const auto cells = particles->n_cells();
-    pcout << "veisph: case " << prm.source << "\n"
-          << "  particles " << particles->n_global_particles() << " on " << Utilities::MPI::n_mpi_processes(communicator)
-          << " rank(s), background cells " << cells[0] << " x " << cells[1] << "\n"
+    pcout << "veisph: case "
+          << (prm.output.test_mode ? std::filesystem::path(prm.source).filename().string() : prm.source) << "\n"
+          << "  particles " << particles->n_global_particles();
+    if (!prm.output.test_mode)
+      pcout << " on " << Utilities::MPI::n_mpi_processes(communicator) << " rank(s)";
+    pcout << ", background cells " << cells[0] << " x " << cells[1] << "\n"
           << "  dx = " << dx << ", h = " << h << " (" << prm.discretisation.kernel << " kernel, support "
-          << kernel.support_radius() << "), Laplacian " << prm.discretisation.laplacian << "\n"
+          << kernel.support_radius() << "), Laplacian " << prm.discretisation.laplacian << " (pressure: " << prm.discretisation.pressure_laplacian
+          << ")\n"
           << "  Re = " << prm.physics.reynolds_number() << ", Wi = " << prm.physics.weissenberg_number()
           << ", beta = " << prm.physics.viscosity_ratio << ", model " << prm.physics.model
           << " (kinematic viscosity " << viscosity << ")\n"
@@ -393,6 +414,8 @@ namespace veisph
       n_mirrors = candidates.size() - n_real;
       neighbours.build(candidates, kernel, volume);
       operators::compute_corrections(neighbours, laplacian_type, h, parameters.discretisation.morris_regulariser);
+      if (parameters.discretisation.pressure_laplacian != parameters.discretisation.laplacian)
+        operators::morris_weights(neighbours, h, parameters.discretisation.morris_regulariser, pressure_weights);
     }
 
     // 3. shifting displacement from the r* configuration
@@ -460,7 +483,8 @@ namespace veisph
     pressure.resize(n_real);
     for (unsigned int i = 0; i < n_local; ++i)
       pressure[i] = real.properties[std::size_t(i) * np + pressure_offset];
-    last_solve = pressure_solver.solve(neighbours, candidates, real.row, real.id, div_u, !geometry->has_open_patches(),
+    const bool same_laplacian = parameters.discretisation.pressure_laplacian == parameters.discretisation.laplacian;
+    last_solve = pressure_solver.solve(neighbours, same_laplacian ? neighbours.L : pressure_weights, candidates, real.row, real.id, div_u, !geometry->has_open_patches(),
                                        pressure, timer);
     if (!last_solve.converged)
       {
@@ -528,7 +552,7 @@ namespace veisph
                    << Utilities::MPI::sum(n_mirrors, MPI_COMM_SELF) << ',' << std::setprecision(6) << wall << '\n';
         statistics.flush();
       }
-    if (step % parameters.output.progress_interval == 0)
+    if (step % parameters.output.progress_interval == 0 && !parameters.output.test_mode)
       pcout << "step " << std::setw(7) << step << "  t = " << std::setprecision(6) << std::setw(10) << time
             << "  dt = " << std::setprecision(4) << last_dt << "  particles " << n << "  ppe " << last_solve.iterations
             << " (" << std::setprecision(2) << last_solve.residual << ")  wall " << std::setprecision(4) << wall
@@ -598,6 +622,14 @@ namespace veisph
         amax     = Utilities::MPI::max(amax, communicator);
         ke       = Utilities::MPI::sum(ke, communicator);
         ke_exact = Utilities::MPI::sum(ke_exact, communicator);
+        const double l2   = a2 > 1e-16 ? std::sqrt(e2 / a2) : std::sqrt(e2);
+        const double linf = amax > 1e-10 ? emax / amax : emax;
+        if (time > 0)
+          max_linf_error = std::max(max_linf_error, linf);
+        if (prm.output.test_mode && time > 0)
+          pcout << "t = " << std::fixed << std::setprecision(4) << time << std::defaultfloat << std::scientific
+                << std::setprecision(1) << "  velocity L2 error " << l2 << "  Linf error " << linf << std::defaultfloat
+                << std::endl;
         if (rank == 0)
           {
             errors << std::setprecision(10) << time << ',' << std::setprecision(6)
@@ -631,9 +663,23 @@ namespace veisph
               s.next_output_time += prm.output.interval;
           }
       }
-    s.pcout << "finished: " << s.step << " steps to t = " << s.time << " in " << s.wall_clock.wall_time()
-            << " s wall time" << std::endl;
-    s.timer.print_summary();
+    if (prm.output.test_mode)
+      s.pcout << "finished: " << s.step << " steps to t = " << s.time << std::endl;
+    else
+      {
+        s.pcout << "finished: " << s.step << " steps to t = " << s.time << " in " << s.wall_clock.wall_time()
+                << " s wall time" << std::endl;
+        s.timer.print_summary();
+      }
+    if (prm.output.error_bound > 0)
+      {
+        std::ostringstream line;
+        line << std::scientific << std::setprecision(1) << "max velocity Linf error " << s.max_linf_error
+             << (s.max_linf_error <= prm.output.error_bound ? " <= " : " > ") << "bound " << prm.output.error_bound;
+        AssertThrow(s.max_linf_error <= prm.output.error_bound,
+                    ExcMessage("Verification failed: " + line.str() + " (subsection Output, entry 'Error bound')"));
+        s.pcout << "error check passed: " << line.str() << std::endl;
+      }
     const auto wall  = s.timer.get_summary_data(TimerOutput::total_wall_time);
     const auto calls = s.timer.get_summary_data(TimerOutput::n_calls);
     if (s.rank == 0)

@@ -48,6 +48,15 @@ namespace veisph
     compute_corrections(NeighbourList &nl, const LaplacianType laplacian, const double h,
                         const double morris_regulariser = 0.01);
 
+    /**
+     * Fill @p weights with the Morris Laplacian weights
+     * -2 (r.G)/(r^2 + eta h^2) of every pair (used for the pressure equation
+     * when it differs from the viscous Laplacian).
+     */
+    void
+    morris_weights(const NeighbourList &nl, const double h, const double morris_regulariser,
+                   std::vector<double> &weights);
+
     /** <grad phi>_i = sum_j (phi_j - phi_i) Gc_ij. */
     void
     gradient(const NeighbourList &nl, const std::vector<double> &phi, std::vector<Vector2> &grad);

@@ -42,6 +42,7 @@ namespace veisph
       double       smoothing_length_ratio = 1.3;
       std::string  kernel                 = "quintic";
       std::string  laplacian              = "consistent";
+      std::string  pressure_laplacian     = "morris";
       double       morris_regulariser     = 0.01;
       unsigned int cell_width_factor      = 0;
     } discretisation;
@@ -105,6 +106,8 @@ namespace veisph
       bool         write_particles    = true;
       unsigned int progress_interval  = 100;
       std::string  reference_solution = "none";
+      double       error_bound        = 0;
+      bool         test_mode          = false;
     } output;
 
     /** Name of the input (file name or "<default case>") for messages. */

@@ -49,13 +49,14 @@ namespace veisph
     ~PressureSolver();
 
     /**
-     * Assemble and solve. @p rhs holds b_i per owned particle (without the
+     * Assemble and solve with the pair weights @p laplacian_weights (one per
+     * neighbour-list pair). @p rhs holds b_i per owned particle (without the
      * mirror terms), @p rows the global row of every real particle, and
      * @p pressure the initial guess on entry and the solution on exit (owned
      * particles only). @p pin: whether to fix the constant.
      */
     Result
-    solve(const NeighbourList &nl, const CandidateSet &candidates, const std::vector<unsigned int> &rows,
+    solve(const NeighbourList &nl, const std::vector<double> &laplacian_weights, const CandidateSet &candidates, const std::vector<unsigned int> &rows,
           const std::vector<unsigned int> &ids, const std::vector<double> &rhs, const bool pin,
           std::vector<double> &pressure, dealii::TimerOutput &timer);
 

@@ -7,9 +7,11 @@
 #include <deal.II/base/mpi.h>
 
 #include <veisph/parameters.h>
+#include <veisph/types.h>
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace veisph
 {
@@ -33,6 +35,10 @@ namespace veisph
     /** Run to the end time. Throws on failure. */
     void
     run();
+
+    /** Ids, positions and velocities of the locally owned particles (after run()). */
+    void
+    get_state(std::vector<unsigned int> &ids, std::vector<Point2> &positions, std::vector<Vector2> &velocities) const;
 
   private:
     struct Implementation;
