@@ -15,8 +15,9 @@ namespace veisph
   /**
    * Flat (CSR) neighbour lists of the owned particles over all candidates,
    * with the kernel quantities of each pair. Pairs of particle i are stored
-   * in [start[i], start[i+1]), sorted by the candidates' partition-independent
-   * keys so that every sum runs in the same order on any number of ranks.
+   * in [start[i], start[i+1]), in a fixed scan of the 3x3 bins of a grid
+   * anchored at the origin and by candidate key within a bin, so that every
+   * sum runs in the same order on any number of ranks.
    *
    * For a pair (i, j): r = x_i - x_j, W = W(|r|), G = V dW/dr r/|r| (the
    * uncorrected kernel gradient times the particle volume V), and, once
