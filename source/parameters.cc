@@ -127,9 +127,10 @@ namespace veisph
                         "Constitutive model. A Newtonian scene uses the total viscosity 1/Re.");
       prm.declare_entry("Body force", "0; 0", Patterns::Anything(),
                         "Body force f = (f_x; f_y) as expressions of x, y and t (muparser syntax).");
-      prm.declare_entry("ALE velocity correction", "true", Patterns::Bool(),
+      prm.declare_entry("ALE velocity correction", "false", Patterns::Bool(),
                         "Include the shifting correction u_s . grad u of the arbitrary Lagrangian-Eulerian "
-                        "momentum equation (the reference code has it disabled).");
+                        "momentum equation (the reference code has it disabled). Off by default: in Taylor-Green at "
+                        "dx = 1/50 it let a kinetic-energy burst develop (doc/benchmarks.md).");
     }
     prm.leave_subsection();
 

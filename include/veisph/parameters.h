@@ -55,7 +55,7 @@ namespace veisph
       double      elasticity_number = 0.0;
       std::string model             = "newtonian";
       std::string body_force        = "0; 0";
-      bool        ale_correction    = true;
+      bool        ale_correction    = false;
 
       /** Re = sqrt(Ra/Pr). */
       double
