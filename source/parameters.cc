@@ -11,6 +11,7 @@
 #include <veisph/parameters.h>
 
 #include <cmath>
+#include <filesystem>
 
 namespace veisph
 {
@@ -328,7 +329,8 @@ namespace veisph
     require_positive(output.interval, source, "Output", "Interval");
     if (output.directory.empty())
       input_error(source, "Output", "Directory", "must not be empty");
-    if (output.directory == "output" || output.directory == "output/")
+    const std::string normalised = std::filesystem::path(output.directory).lexically_normal().string();
+    if (normalised == "output" || normalised == "output/")
       input_error(source, "Output", "Directory",
                   "'output' is reserved (deal.II's test harness writes a file of that name); choose another name");
   }
