@@ -5,6 +5,8 @@
 
 #include <veisph/candidates.h>
 
+#include <algorithm>
+
 namespace veisph
 {
   void
@@ -27,6 +29,28 @@ namespace veisph
         source[i] = i;
         key[i]    = static_cast<std::uint64_t>(global_ids[i]) << 20;
       }
+  }
+
+
+
+  bool
+  CandidateSet::owned_bounding_box(const double margin, Point2 &lo, Point2 &hi) const
+  {
+    if (n_local == 0)
+      return false;
+    lo = hi = position[0];
+    for (unsigned int i = 1; i < n_local; ++i)
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          lo[d] = std::min(lo[d], position[i][d]);
+          hi[d] = std::max(hi[d], position[i][d]);
+        }
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        lo[d] -= margin;
+        hi[d] += margin;
+      }
+    return true;
   }
 
 

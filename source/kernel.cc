@@ -17,11 +17,6 @@ namespace veisph
       return x2 * x2;
     }
 
-    inline double
-    pow5(const double x)
-    {
-      return pow4(x) * x;
-    }
   } // namespace
 
 
@@ -50,26 +45,9 @@ namespace veisph
   double
   Kernel::value(const double r) const
   {
-    const double q = r * inv_h;
-    switch (type)
-      {
-        case Type::quintic:
-          if (q < 1.0)
-            return normalisation * (pow5(3.0 - q) - 6.0 * pow5(2.0 - q) + 15.0 * pow5(1.0 - q));
-          else if (q < 2.0)
-            return normalisation * (pow5(3.0 - q) - 6.0 * pow5(2.0 - q));
-          else if (q < 3.0)
-            return normalisation * pow5(3.0 - q);
-          return 0.0;
-        case Type::wendland_c2:
-          if (q < 2.0)
-            {
-              const double s = 1.0 - 0.5 * q;
-              return normalisation * pow4(s) * (2.0 * q + 1.0);
-            }
-          return 0.0;
-      }
-    return 0.0;
+    double w, dw;
+    value_and_derivative(r, w, dw);
+    return w;
   }
 
 
@@ -77,28 +55,9 @@ namespace veisph
   double
   Kernel::derivative(const double r) const
   {
-    const double q = r * inv_h;
-    const double c = normalisation * inv_h;
-    switch (type)
-      {
-        case Type::quintic:
-          if (q < 1.0)
-            return c * (-5.0 * pow4(3.0 - q) + 30.0 * pow4(2.0 - q) - 75.0 * pow4(1.0 - q));
-          else if (q < 2.0)
-            return c * (-5.0 * pow4(3.0 - q) + 30.0 * pow4(2.0 - q));
-          else if (q < 3.0)
-            return c * (-5.0 * pow4(3.0 - q));
-          return 0.0;
-        case Type::wendland_c2:
-          if (q < 2.0)
-            {
-              const double s = 1.0 - 0.5 * q;
-              // d/dq [s^4 (2q+1)] = -2 s^3 (2q+1) + 2 s^4 = -5 q s^3
-              return c * (-5.0 * q * s * s * s);
-            }
-          return 0.0;
-      }
-    return 0.0;
+    double w, dw;
+    value_and_derivative(r, w, dw);
+    return dw;
   }
 
 
@@ -108,36 +67,46 @@ namespace veisph
   {
     const double q = r * inv_h;
     const double c = normalisation * inv_h;
+    w = dw = 0;
     switch (type)
       {
         case Type::quintic:
           {
+            // W = a^5 - 6 b^5 + 15 e^5 with a = 3-q, b = 2-q, e = 1-q, each
+            // term present only where its base is positive
             const double a = 3.0 - q, b = 2.0 - q, e = 1.0 - q;
-            const double a4 = pow4(a), b4 = pow4(b), e4 = pow4(e);
-            if (q < 1.0)
+            if (a > 0)
               {
-                w  = normalisation * (a4 * a - 6.0 * b4 * b + 15.0 * e4 * e);
-                dw = c * (-5.0 * a4 + 30.0 * b4 - 75.0 * e4);
+                const double a4 = pow4(a);
+                w += a4 * a;
+                dw -= 5.0 * a4;
               }
-            else if (q < 2.0)
+            if (b > 0)
               {
-                w  = normalisation * (a4 * a - 6.0 * b4 * b);
-                dw = c * (-5.0 * a4 + 30.0 * b4);
+                const double b4 = pow4(b);
+                w -= 6.0 * b4 * b;
+                dw += 30.0 * b4;
               }
-            else if (q < 3.0)
+            if (e > 0)
               {
-                w  = normalisation * a4 * a;
-                dw = c * (-5.0 * a4);
+                const double e4 = pow4(e);
+                w += 15.0 * e4 * e;
+                dw -= 75.0 * e4;
               }
-            else
-              w = dw = 0;
-            return;
+            break;
           }
         case Type::wendland_c2:
-          w  = value(r);
-          dw = derivative(r);
-          return;
+          if (q < 2.0)
+            {
+              // W = s^4 (2q + 1), s = 1 - q/2; dW/dq = -5 q s^3
+              const double s3 = (1.0 - 0.5 * q) * (1.0 - 0.5 * q) * (1.0 - 0.5 * q);
+              w  = s3 * (1.0 - 0.5 * q) * (2.0 * q + 1.0);
+              dw = -5.0 * q * s3;
+            }
+          break;
       }
+    w *= normalisation;
+    dw *= c;
   }
 
 

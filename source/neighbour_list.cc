@@ -29,13 +29,8 @@ namespace veisph
     // bins around a particle are the same on every rank; within a bin the
     // candidates are ordered by key. Scanning the 3x3 bins in a fixed order
     // then visits neighbours in a partition-independent order.
-    Point2 lo = candidates.position[0], hi = candidates.position[0];
-    for (unsigned int i = 0; i < n_local; ++i)
-      for (unsigned int d = 0; d < dim; ++d)
-        {
-          lo[d] = std::min(lo[d], candidates.position[i][d]);
-          hi[d] = std::max(hi[d], candidates.position[i][d]);
-        }
+    Point2 lo, hi;
+    candidates.owned_bounding_box(0, lo, hi);
     const double inv = 1.0 / support;
     long         b_lo[2], b_hi[2];
     for (unsigned int d = 0; d < dim; ++d)

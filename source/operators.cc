@@ -26,6 +26,13 @@ namespace veisph
 
     namespace
     {
+      /** Morris / Cummins-Rudman Laplacian weight of one pair. */
+      inline double
+      morris_weight(const Vector2 &r, const Vector2 &G, const double eta_h2)
+      {
+        return -2.0 * (r * G) / (r.norm_square() + eta_h2);
+      }
+
       /**
        * Solve the symmetric 5x5 system M s = e by Cholesky. Returns false if M
        * is not (numerically) positive definite.
@@ -143,7 +150,7 @@ namespace veisph
             }
           if (use_morris)
             for (std::size_t k = b; k < e; ++k)
-              nl.L[k] = -2.0 * (nl.r[k] * nl.G[k]) / (nl.r[k].norm_square() + eta_h2);
+              nl.L[k] = morris_weight(nl.r[k], nl.G[k], eta_h2);
         }
       return n_fallback;
     }
@@ -157,7 +164,7 @@ namespace veisph
       const double eta_h2 = morris_regulariser * h * h;
       weights.resize(nl.n_pairs());
       for (std::size_t k = 0; k < nl.n_pairs(); ++k)
-        weights[k] = -2.0 * (nl.r[k] * nl.G[k]) / (nl.r[k].norm_square() + eta_h2);
+        weights[k] = morris_weight(nl.r[k], nl.G[k], eta_h2);
     }
 
 

@@ -39,7 +39,7 @@ namespace veisph
     /** Check that @p expressions (separated by ';') parse as functions of x, y, t. */
     void
     check_expression(const std::string &expressions, const unsigned int n_components, const std::string &source,
-                     const std::string &subsection, const std::string &entry)
+                     const std::string &subsection, const std::string &entry, const std::string &which = "")
     {
       const auto parts = dealii::Utilities::split_string_list(expressions, ';');
       if (parts.size() != n_components)
@@ -56,7 +56,7 @@ namespace veisph
       catch (const std::exception &e)
         {
           input_error(source, subsection, entry,
-                      "the expression <" + expressions + "> does not parse as a function of x, y and t: " +
+                      "the expression <" + expressions + ">" + which + " does not parse as a function of x, y, t: " +
                         std::string(e.what()).substr(0, 300));
         }
     }
@@ -282,18 +282,8 @@ namespace veisph
     }
     prm.leave_subsection();
     for (unsigned int k = 0; k < geometry.patch_velocities.size(); ++k)
-      try
-        {
-          dealii::FunctionParser<2> f(1);
-          f.initialize("x,y,t", geometry.patch_velocities[k], std::map<std::string, double>{{"pi", M_PI}}, true);
-          f.value(dealii::Point<2>(0.1, 0.2));
-        }
-      catch (const std::exception &e)
-        {
-          input_error(source, "Geometry", "Patch velocities",
-                      "the expression <" + geometry.patch_velocities[k] + "> of patch " + std::to_string(k + 1) +
-                        " does not parse as a function of x, y, t: " + std::string(e.what()).substr(0, 300));
-        }
+      check_expression(geometry.patch_velocities[k], 1, source, "Geometry",
+                       "Patch velocities", " of patch " + std::to_string(k + 1));
 
     prm.enter_subsection("Pressure solver");
     pressure_solver.tolerance          = prm.get_double("Tolerance");

@@ -64,7 +64,6 @@ namespace veisph
       : communicator(comm)
       , rank(Utilities::MPI::this_mpi_process(comm))
       , pcout(std::cout, rank == 0)
-      , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
       , parameters(prm)
       , kernel(Kernel::parse_type(prm.discretisation.kernel),
                prm.discretisation.smoothing_length_ratio * prm.discretisation.particle_spacing)
@@ -81,7 +80,8 @@ namespace veisph
     MPI_Comm           communicator;
     unsigned int       rank;
     ConditionalOStream pcout;
-    TimerOutput        timer;
+    /** Created when the run starts, so that a failed set-up leaves no timer to finalise. */
+    std::unique_ptr<TimerOutput> timer;
     Parameters         parameters;
     Kernel             kernel;
     PressureSolver     pressure_solver;
@@ -287,13 +287,13 @@ namespace veisph
   Simulation::Implementation::compute_time_step() const
   {
     double umax = 0, fmax = 0;
+    body_force->set_time(time);
     for (unsigned int i = 0; i < real.n_local; ++i)
       {
         const double *u = &real.properties[std::size_t(i) * layout.n_properties + velocity_offset];
         umax            = std::max(umax, u[0] * u[0] + u[1] * u[1]);
         if (!constant_force)
           {
-            body_force->set_time(time);
             const double fx = body_force->value(real.position[i], 0), fy = body_force->value(real.position[i], 1);
             fmax = std::max(fmax, fx * fx + fy * fy);
           }
@@ -358,7 +358,7 @@ namespace veisph
 
     // 1. predicted positions r* = r^n + dt u^n, re-binned
     {
-      TimerOutput::Scope scope(timer, "sort and ghosts");
+      TimerOutput::Scope scope(*timer, "sort and ghosts");
       std::vector<Point2> &x = real.position;
       x.resize(real.n_local);
       for (unsigned int i = 0; i < real.n_local; ++i)
@@ -384,7 +384,7 @@ namespace veisph
 
     // 2. mirrors, periodic images, neighbour lists, corrections
     {
-      TimerOutput::Scope scope(timer, "mirrors and neighbours");
+      TimerOutput::Scope scope(*timer, "mirrors and neighbours");
       candidates.reset(real.position, real.id, n_local);
       body_force->set_time(t_new);
       mirrors::add_mirrors(*geometry, support, t_new,
@@ -395,22 +395,8 @@ namespace veisph
                            },
                            candidates);
       Point2 lo, hi;
-      if (n_local > 0)
-        {
-          lo = hi = real.position[0];
-          for (unsigned int i = 0; i < n_local; ++i)
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                lo[d] = std::min(lo[d], real.position[i][d]);
-                hi[d] = std::max(hi[d], real.position[i][d]);
-              }
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              lo[d] -= support;
-              hi[d] += support;
-            }
-          mirrors::add_periodic_images(*geometry, lo, hi, candidates);
-        }
+      if (candidates.owned_bounding_box(support, lo, hi))
+        mirrors::add_periodic_images(*geometry, lo, hi, candidates);
       n_mirrors = candidates.size() - n_real;
       neighbours.build(candidates, kernel, volume);
       operators::compute_corrections(neighbours, laplacian_type, h, parameters.discretisation.morris_regulariser);
@@ -420,7 +406,7 @@ namespace veisph
 
     // 3. shifting displacement from the r* configuration
     {
-      TimerOutput::Scope scope(timer, "shifting");
+      TimerOutput::Scope scope(*timer, "shifting");
       delta_r.assign(n_local, Vector2());
       double local_max = 0;
       if (parameters.shifting.enable)
@@ -452,7 +438,7 @@ namespace veisph
 
     // 4. predictor u* = u^n + dt nu lap u^n (+ u_s . grad u^n)
     {
-      TimerOutput::Scope scope(timer, "operators");
+      TimerOutput::Scope scope(*timer, "operators");
       candidates.expand_velocity(u_old, u_cand);
       operators::laplacian(neighbours, u_cand, lap_u);
       u_star.resize(n_real);
@@ -485,7 +471,7 @@ namespace veisph
       pressure[i] = real.properties[std::size_t(i) * np + pressure_offset];
     const bool same_laplacian = parameters.discretisation.pressure_laplacian == parameters.discretisation.laplacian;
     last_solve = pressure_solver.solve(neighbours, same_laplacian ? neighbours.L : pressure_weights, candidates, real.row, real.id, div_u, !geometry->has_open_patches(),
-                                       pressure, timer);
+                                       pressure, *timer);
     if (!last_solve.converged)
       {
         std::ostringstream message;
@@ -498,7 +484,7 @@ namespace veisph
 
     // 6. projection u^{n+1} = u* + dt (f - grad p), positions
     {
-      TimerOutput::Scope scope(timer, "operators");
+      TimerOutput::Scope scope(*timer, "operators");
       particles->update_ghosts(pressure, 1);
       candidates.expand_pressure(pressure, p_cand);
       operators::gradient(neighbours, p_cand, grad_p);
@@ -549,7 +535,7 @@ namespace veisph
         statistics << step << ',' << std::setprecision(10) << time << ',' << last_dt << ',' << n << ','
                    << last_solve.iterations << ',' << std::setprecision(4) << last_solve.residual << ','
                    << std::setprecision(10) << ke << ',' << umax << ',' << std::setprecision(4) << max_shift << ','
-                   << Utilities::MPI::sum(n_mirrors, MPI_COMM_SELF) << ',' << std::setprecision(6) << wall << '\n';
+                   << n_mirrors << ',' << std::setprecision(6) << wall << '\n';
         statistics.flush();
       }
     if (step % parameters.output.progress_interval == 0 && !parameters.output.test_mode)
@@ -564,7 +550,7 @@ namespace veisph
   void
   Simulation::Implementation::write_output()
   {
-    TimerOutput::Scope scope(timer, "output");
+    TimerOutput::Scope scope(*timer, "output");
     const auto &       prm = parameters;
     if (prm.output.write_particles)
       {
@@ -648,6 +634,7 @@ namespace veisph
   {
     auto &      s   = *impl;
     const auto &prm = s.parameters;
+    s.timer = std::make_unique<TimerOutput>(s.communicator, s.pcout, TimerOutput::never, TimerOutput::wall_times);
     s.next_output_time = 0;
     s.write_statistics_row(0);
     s.write_output();
@@ -669,7 +656,7 @@ namespace veisph
       {
         s.pcout << "finished: " << s.step << " steps to t = " << s.time << " in " << s.wall_clock.wall_time()
                 << " s wall time" << std::endl;
-        s.timer.print_summary();
+        s.timer->print_summary();
       }
     if (prm.output.error_bound > 0)
       {
@@ -680,8 +667,8 @@ namespace veisph
                     ExcMessage("Verification failed: " + line.str() + " (subsection Output, entry 'Error bound')"));
         s.pcout << "error check passed: " << line.str() << std::endl;
       }
-    const auto wall  = s.timer.get_summary_data(TimerOutput::total_wall_time);
-    const auto calls = s.timer.get_summary_data(TimerOutput::n_calls);
+    const auto wall  = s.timer->get_summary_data(TimerOutput::total_wall_time);
+    const auto calls = s.timer->get_summary_data(TimerOutput::n_calls);
     if (s.rank == 0)
       {
         std::ostringstream csv;

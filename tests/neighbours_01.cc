@@ -158,22 +158,9 @@ namespace
     CandidateSet candidates;
     candidates.reset(real.position, real.id, real.n_local);
     mirrors::add_mirrors(geometry, support, 0.0, [](const Point2 &) { return Vector2({0.0, -1.0}); }, candidates);
-    if (real.n_local > 0)
-      {
-        Point2 lo = real.position[0], hi = real.position[0];
-        for (unsigned int i = 0; i < real.n_local; ++i)
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              lo[d] = std::min(lo[d], real.position[i][d]);
-              hi[d] = std::max(hi[d], real.position[i][d]);
-            }
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            lo[d] -= support;
-            hi[d] += support;
-          }
-        mirrors::add_periodic_images(geometry, lo, hi, candidates);
-      }
+    Point2 lo, hi;
+    if (candidates.owned_bounding_box(support, lo, hi))
+      mirrors::add_periodic_images(geometry, lo, hi, candidates);
     NeighbourList nl;
     nl.build(candidates, kernel, dx * dx);
 

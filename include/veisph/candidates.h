@@ -51,6 +51,14 @@ namespace veisph
       return position.size();
     }
 
+    /**
+     * Bounding box of the owned candidates [0, n_local), extended by
+     * @p margin on every side. Returns false (and leaves lo, hi unchanged) if
+     * there are no owned particles.
+     */
+    bool
+    owned_bounding_box(const double margin, Point2 &lo, Point2 &hi) const;
+
     /** Reset to the real particles only, with identity maps. */
     void
     reset(const std::vector<Point2> &real_positions, const std::vector<unsigned int> &global_ids,
