@@ -267,21 +267,22 @@ namespace veisph
   Geometry::check_resolution(const double support, const double spacing) const
   {
     for (unsigned int d = 0; d < dim; ++d)
+      if (upper_corner[d] - lower_corner[d] < 3 * spacing)
+        throw dealii::ExcMessage("Invalid input in " + source +
+                                 ", subsection 'Discretisation', entry 'Particle spacing': the spacing " +
+                                 std::to_string(spacing) + " gives fewer than 3 particles across the domain; it must be at most " +
+                                 std::to_string((upper_corner[d] - lower_corner[d]) / 3));
+    for (unsigned int d = 0; d < dim; ++d)
       if (periodic[d] && period(d) < 2 * support)
         throw dealii::ExcMessage("Invalid input in " + source +
-                                 ": the kernel support (" + std::to_string(support) +
+                                 ", subsection 'Discretisation': the kernel support (" + std::to_string(support) +
                                  ") is larger than half the periodic length " + std::to_string(period(d)) +
-                                 "; refine 'Particle spacing' in subsection 'Discretisation'");
+                                 "; reduce 'Particle spacing' or 'Smoothing length ratio'");
     for (unsigned int d = 0; d < dim; ++d)
       if (!periodic[d] && upper_corner[d] - lower_corner[d] < 2 * support)
         throw dealii::ExcMessage("Invalid input in " + source + ", subsection 'Discretisation': the kernel support (" +
                                  std::to_string(support) + ") is larger than half the domain extent " +
                                  std::to_string(upper_corner[d] - lower_corner[d]) +
                                  "; reduce 'Particle spacing' or 'Smoothing length ratio'");
-    for (unsigned int d = 0; d < dim; ++d)
-      if (upper_corner[d] - lower_corner[d] < 3 * spacing)
-        throw dealii::ExcMessage("Invalid input in " + source + ": 'Particle spacing' " + std::to_string(spacing) +
-                                 " gives fewer than 3 particles across the domain; it must be at most " +
-                                 std::to_string((upper_corner[d] - lower_corner[d]) / 3));
   }
 } // namespace veisph

@@ -112,6 +112,10 @@ namespace veisph
                         "projection energy-stable), 'consistent', or 'same' as the viscous 'Laplacian'.");
       prm.declare_entry("Morris regulariser", "0.01", Patterns::Double(0),
                         "eta in L_ij = -2 r.G/(r^2 + eta h^2) of the Morris Laplacian (0.01 in the reference).");
+      prm.declare_entry("Wall curvature correction", "true", Patterns::Bool(),
+                        "Give wall mirrors the quadratic extension of the tangential velocity, with the wall "
+                        "curvature nu u_nn = dp/dt - f_t from the no-slip momentum balance, instead of the plain odd "
+                        "reflection u_m = 2 U_w - u (the reference's, which implies zero curvature at the wall).");
       prm.declare_entry("Cell width factor", "0", Patterns::Integer(0),
                         "Background cell width in units of dx (0: the smallest that covers the kernel support "
                         "and divides every periodic length).");
@@ -235,6 +239,7 @@ namespace veisph
       discretisation.pressure_laplacian = discretisation.laplacian;
     discretisation.morris_regulariser     = prm.get_double("Morris regulariser");
     discretisation.cell_width_factor      = prm.get_integer("Cell width factor");
+    discretisation.wall_curvature_correction = prm.get_bool("Wall curvature correction");
     prm.leave_subsection();
     require_positive(discretisation.particle_spacing, source, "Discretisation", "Particle spacing");
     if (!(discretisation.smoothing_length_ratio >= 0.5 && discretisation.smoothing_length_ratio <= 4))

@@ -76,6 +76,7 @@ namespace veisph
     void write_output();
     double compute_time_step() const;
     void reflect_escapees(std::vector<Point2> &x) const;
+    void correct_wall_mirrors(const double t);
 
     MPI_Comm           communicator;
     unsigned int       rank;
@@ -98,6 +99,9 @@ namespace veisph
     PropertyLayout                  layout;
     unsigned int                    velocity_offset = 0;
     unsigned int                    pressure_offset = 0;
+    /** Whether wall mirrors carry the wall-curvature correction (and particles store grad p). */
+    bool                            wall_curvature = false;
+    unsigned int                    pressure_gradient_offset = 0;
 
     double       dx = 0, h = 0, volume = 0, viscosity = 0;
     double       time = 0;
@@ -232,6 +236,16 @@ namespace veisph
 
     velocity_offset = layout.add("velocity", 2, true);
     pressure_offset = layout.add("pressure", 1, false);
+    wall_curvature  = prm.discretisation.wall_curvature_correction;
+    if (wall_curvature)
+      {
+        bool any_wall = false;
+        for (const auto &t : prm.geometry.patch_types)
+          any_wall = any_wall || t == "wall";
+        wall_curvature = any_wall;
+      }
+    if (wall_curvature)
+      pressure_gradient_offset = layout.add("pressure_gradient", 2, true);
 
     particles = std::make_unique<ParticleSystem>(communicator, *geometry, dx, kernel.support_radius(),
                                                  prm.discretisation.cell_width_factor, layout, prm.source);
@@ -242,6 +256,8 @@ namespace veisph
         props[velocity_offset]     = initial_velocity->value(x, 0);
         props[velocity_offset + 1] = initial_velocity->value(x, 1);
         props[pressure_offset]     = 0;
+        if (wall_curvature)
+          props[pressure_gradient_offset] = props[pressure_gradient_offset + 1] = 0;
       });
     AssertThrow(particles->n_global_particles() > 0,
                 ExcMessage("Invalid input in " + prm.source +
@@ -348,6 +364,35 @@ namespace veisph
 
 
   void
+  Simulation::Implementation::correct_wall_mirrors(const double t)
+  {
+    // At a no-slip wall moving at constant speed the momentum equation reduces
+    // to nu d^2 u_t / dn^2 = d p / dt - f_t. The odd reflection u_m = 2 U_w - u
+    // implies a zero curvature there; adding (dp/dt - f_t) d^2 / nu to the
+    // mirror's tangential velocity makes the mirror carry the quadratic
+    // extension of the profile instead (d: distance of the parent from the
+    // wall). grad p is the parent's from the previous step.
+    const unsigned int np = layout.n_properties;
+    body_force->set_time(t);
+    for (unsigned int c = candidates.n_real; c < candidates.size(); ++c)
+      if (candidates.kind[c] == CandidateKind::wall_mirror)
+        {
+          const unsigned int src  = candidates.source[c];
+          const Point2 &     x    = real.position[src];
+          const Vector2      n    = candidates.normal[c];
+          const Vector2      tang({n[1], -n[0]});
+          const double       d    = 0.5 * (x - candidates.position[c]).norm();
+          const double *     gp   = &real.properties[std::size_t(src) * np + pressure_gradient_offset];
+          const Vector2      f    = constant_force ? force_value :
+                                                    Vector2({body_force->value(x, 0), body_force->value(x, 1)});
+          const double       curv = ((gp[0] - f[0]) * tang[0] + (gp[1] - f[1]) * tang[1]) / viscosity;
+          candidates.velocity_offset[c] += (curv * d * d) * tang;
+        }
+  }
+
+
+
+  void
   Simulation::Implementation::advance()
   {
     const unsigned int np      = layout.n_properties;
@@ -394,6 +439,8 @@ namespace veisph
                              return Vector2({body_force->value(x, 0), body_force->value(x, 1)});
                            },
                            candidates);
+      if (wall_curvature)
+        correct_wall_mirrors(t_new);
       Point2 lo, hi;
       if (candidates.owned_bounding_box(support, lo, hi))
         mirrors::add_periodic_images(*geometry, lo, hi, candidates);
@@ -503,6 +550,11 @@ namespace veisph
           props[velocity_offset]       = u_new[0];
           props[velocity_offset + 1]   = u_new[1];
           props[pressure_offset]       = pressure[i];
+          if (wall_curvature)
+            {
+              props[pressure_gradient_offset]     = grad_p[i][0];
+              props[pressure_gradient_offset + 1] = grad_p[i][1];
+            }
         }
       real.position.resize(n_local);
       real.properties.resize(std::size_t(n_local) * np);

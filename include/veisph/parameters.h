@@ -45,6 +45,7 @@ namespace veisph
       std::string  pressure_laplacian     = "morris";
       double       morris_regulariser     = 0.01;
       unsigned int cell_width_factor      = 0;
+      bool         wall_curvature_correction = true;
     } discretisation;
 
     struct Physics
