@@ -16,6 +16,7 @@
 
 #include <veisph/particle_system.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -264,7 +265,6 @@ namespace veisph
             {
               particles.position[k] = particle.get_location();
               particles.id[k]       = particle.get_id();
-              particles.row[k]      = offset + k;
               const auto props      = particle.get_properties();
               std::copy(props.begin(), props.end(), particles.properties.begin() + std::size_t(k) * n_props);
               ++k;
@@ -273,6 +273,19 @@ namespace veisph
         }
     AssertThrow(k == n_local, ExcInternalError());
     impl->n_local = n_local;
+
+    // PPE rows in the order of particle ids: stable while particles stay on
+    // this rank, so the pressure matrix keeps its structure from step to step
+    // even when particles change cells
+    {
+      std::vector<unsigned int> order(n_local);
+      for (unsigned int q = 0; q < n_local; ++q)
+        order[q] = q;
+      std::sort(order.begin(), order.end(),
+                [&](const unsigned int a, const unsigned int b) { return particles.id[a] < particles.id[b]; });
+      for (unsigned int r = 0; r < n_local; ++r)
+        particles.row[order[r]] = offset + r;
+    }
 
     // ghosts: one record per particle (id, row, x, y, properties), per ghost cell
     const unsigned int record = 4 + n_props;

@@ -29,6 +29,10 @@ namespace veisph
     TrilinosWrappers::MPI::Vector    solution, rhs, residual;
     TrilinosWrappers::PreconditionJacobi jacobi;
     TrilinosWrappers::PreconditionAMG    amg;
+    /** Whether the AMG hierarchy must be rebuilt before the next solve. */
+    bool                                 amg_stale = true;
+    /** Iterations of the first solve after the last AMG build. */
+    unsigned int                         amg_fresh_iterations = 0;
     std::vector<std::pair<types::global_dof_index, double>> row_entries;
     std::vector<types::global_dof_index> flat_columns, previous_columns;
     std::vector<double>                  flat_values, rhs_values;
@@ -59,7 +63,11 @@ namespace veisph
   {
     const unsigned int n_local  = nl.n_particles();
     const unsigned int n_global = Utilities::MPI::sum(n_local, impl->communicator);
-    const unsigned int offset   = n_local == 0 ? 0 : rows[0];
+    unsigned int       offset   = std::numeric_limits<unsigned int>::max();
+    for (unsigned int i = 0; i < n_local; ++i)
+      offset = std::min(offset, rows[i]);
+    if (n_local == 0)
+      offset = 0;
     Result             result;
 
     // the pinned particle: the smallest global id
@@ -162,6 +170,8 @@ namespace veisph
           impl->previous_offset    = offset;
           impl->previous_n_global  = n_global;
           ++impl->n_structure_rebuilds;
+          result.structure_rebuilt = true;
+          impl->amg_stale = true; // the hierarchy refers to the replaced matrix
         }
       for (unsigned int i = 0; i < n_local; ++i)
         {
@@ -200,8 +210,21 @@ namespace veisph
                   data.higher_order_elements = false;
                   data.smoother_sweeps       = 2;
                   data.aggregation_threshold = 0.02;
-                  impl->amg.initialize(impl->matrix, data);
+                  // The hierarchy is kept while the matrix structure is
+                  // unchanged (the values change a little from step to step):
+                  // it is rebuilt when the structure changes or when the
+                  // iteration count has doubled (and grown by 10) since the last build.
+                  const bool rebuild = impl->amg_stale;
+                  if (rebuild)
+                    {
+                      impl->amg.initialize(impl->matrix, data);
+                      impl->amg_stale = false;
+                    }
                   bicgstab.solve(impl->matrix, impl->solution, impl->rhs, impl->amg);
+                  if (rebuild)
+                    impl->amg_fresh_iterations = control.last_step();
+                  else if (control.last_step() > std::max(2 * impl->amg_fresh_iterations, impl->amg_fresh_iterations + 10))
+                    impl->amg_stale = true;
                 }
               else
                 {
@@ -212,6 +235,7 @@ namespace veisph
           catch (const SolverControl::NoConvergence &)
             {
               result.converged = false;
+              impl->amg_stale  = true;
             }
           result.iterations = control.last_step();
           impl->matrix.vmult(impl->residual, impl->solution);

@@ -132,6 +132,7 @@ namespace veisph
     std::ofstream                             errors;
     std::vector<std::pair<double, std::string>> pvd_records;
     double                                    max_linf_error = 0;
+    unsigned int                              n_structure_rebuilds = 0;
   };
 
 
@@ -519,6 +520,7 @@ namespace veisph
     const bool same_laplacian = parameters.discretisation.pressure_laplacian == parameters.discretisation.laplacian;
     last_solve = pressure_solver.solve(neighbours, same_laplacian ? neighbours.L : pressure_weights, candidates, real.row, real.id, div_u, !geometry->has_open_patches(),
                                        pressure, *timer);
+    n_structure_rebuilds += last_solve.structure_rebuilt ? 1 : 0;
     if (!last_solve.converged)
       {
         std::ostringstream message;
@@ -707,7 +709,8 @@ namespace veisph
     else
       {
         s.pcout << "finished: " << s.step << " steps to t = " << s.time << " in " << s.wall_clock.wall_time()
-                << " s wall time" << std::endl;
+                << " s wall time; pressure matrix structure rebuilt in " << s.n_structure_rebuilds << " steps"
+                << std::endl;
         s.timer->print_summary();
       }
     if (prm.output.error_bound > 0)

@@ -43,6 +43,8 @@ namespace veisph
       unsigned int iterations = 0;
       double       residual   = 0;
       bool         converged  = true;
+      /** Whether the matrix structure had to be rebuilt in this solve. */
+      bool         structure_rebuilt = false;
     };
 
     PressureSolver(const MPI_Comm comm, const Parameters::PressureSolver &parameters);
