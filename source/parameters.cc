@@ -86,7 +86,9 @@ namespace veisph
     prm.enter_subsection("Time");
     {
       prm.declare_entry("End time", "1.0", Patterns::Double(0), "Simulated (dimensionless) time at which the run stops.");
-      prm.declare_entry("CFL coefficient", "0.4", Patterns::Double(0), "dt <= C h / max|u|.");
+      prm.declare_entry("CFL coefficient", "0.2", Patterns::Double(0),
+                        "dt <= C h / max|u|. The reference code uses 0.4; veisph defaults to 0.2, because at 0.4 "
+                        "Taylor-Green at dx = 1/50 (a CFL-limited step) developed a kinetic-energy burst.");
       prm.declare_entry("Viscous coefficient", "0.2", Patterns::Double(0),
                         "dt <= C h^2 / nu with the total kinematic viscosity nu = 1/Re.");
       prm.declare_entry("Force coefficient", "0.25", Patterns::Double(0), "dt <= C sqrt(h / max|f|).");
@@ -132,10 +134,11 @@ namespace veisph
                         "Constitutive model. A Newtonian scene uses the total viscosity 1/Re.");
       prm.declare_entry("Body force", "0; 0", Patterns::Anything(),
                         "Body force f = (f_x; f_y) as expressions of x, y and t (muparser syntax).");
-      prm.declare_entry("ALE velocity correction", "false", Patterns::Bool(),
+      prm.declare_entry("ALE velocity correction", "true", Patterns::Bool(),
                         "Include the shifting correction u_s . grad u of the arbitrary Lagrangian-Eulerian "
-                        "momentum equation (the reference code has it disabled). Off by default: in Taylor-Green at "
-                        "dx = 1/50 it let a kinetic-energy burst develop (doc/benchmarks.md).");
+                        "momentum equation (the reference code has it disabled). It corrects the velocity for the "
+                        "shifting displacement: Taylor-Green KE-rate error +1.79% instead of +2.29% at dx = 1/50, "
+                        "plane Couette late-time error 6e-7 instead of 6e-5 (doc/benchmarks.md).");
     }
     prm.leave_subsection();
 

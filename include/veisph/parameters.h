@@ -29,7 +29,7 @@ namespace veisph
     struct Time
     {
       double       end_time            = 1.0;
-      double       cfl_coefficient     = 0.4;
+      double       cfl_coefficient     = 0.2;
       double       viscous_coefficient = 0.2;
       double       force_coefficient   = 0.25;
       double       maximum_time_step   = 1.0;
@@ -56,7 +56,7 @@ namespace veisph
       double      elasticity_number = 0.0;
       std::string model             = "newtonian";
       std::string body_force        = "0; 0";
-      bool        ale_correction    = false;
+      bool        ale_correction    = true;
 
       /** Re = sqrt(Ra/Pr). */
       double
