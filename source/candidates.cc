@@ -19,6 +19,7 @@ namespace veisph
     position = real_positions;
     source.resize(n_real);
     kind.assign(n_real, CandidateKind::real);
+    base_kind.assign(n_real, CandidateKind::real);
     velocity_map.assign(n_real, identity_matrix());
     velocity_offset.assign(n_real, Vector2());
     pressure_offset.assign(n_real, 0.0);
@@ -62,6 +63,7 @@ namespace veisph
     position.push_back(x);
     source.push_back(source[parent]);
     kind.push_back(k);
+    base_kind.push_back(k == CandidateKind::periodic_image ? base_kind[parent] : k);
     // compose: u_new = map (M_p u + b_p) + offset
     velocity_map.push_back(map * velocity_map[parent]);
     velocity_offset.push_back(map * velocity_offset[parent] + offset);
@@ -103,6 +105,42 @@ namespace veisph
       values[c] = real_values[c];
     for (unsigned int c = n_real; c < size(); ++c)
       values[c] = real_values[source[c]] + pressure_offset[c];
+  }
+
+
+
+  void
+  CandidateSet::expand_stress(const std::vector<Matrix2> &real_values, std::vector<Matrix2> &values) const
+  {
+    values.resize(size());
+    for (unsigned int c = 0; c < size(); ++c)
+      {
+        const Matrix2 &tau = real_values[source[c]];
+        switch (base_kind[c])
+          {
+            case CandidateKind::wall_mirror:
+            case CandidateKind::circle_mirror:
+              {
+                const Vector2 &n = normal[c];
+                const Vector2  t({-n[1], n[0]});
+                Matrix2        Q; // columns n and t
+                Q[0][0] = n[0];
+                Q[1][0] = n[1];
+                Q[0][1] = t[0];
+                Q[1][1] = t[1];
+                Matrix2 T = transpose(Q) * tau * Q;
+                T[0][0]   = -T[0][0];
+                T[0][1]   = -T[0][1];
+                values[c] = Q * T * transpose(Q);
+                break;
+              }
+            case CandidateKind::corner_mirror:
+              values[c] = -tau;
+              break;
+            default:
+              values[c] = tau;
+          }
+      }
   }
 
 

@@ -223,6 +223,22 @@ namespace veisph
 
 
     void
+    tensor_divergence(const NeighbourList &nl, const std::vector<Matrix2> &tau, std::vector<Vector2> &div)
+    {
+      const unsigned int n = nl.n_particles();
+      div.resize(n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          Vector2 s;
+          for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+            s += (tau[nl.neighbour[k]] - tau[i]) * nl.Gc[k];
+          div[i] = s;
+        }
+    }
+
+
+
+    void
     laplacian(const NeighbourList &nl, const std::vector<double> &phi, std::vector<double> &lap)
     {
       const unsigned int n = nl.n_particles();

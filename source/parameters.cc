@@ -7,6 +7,7 @@
 
 #include <deal.II/lac/vector.h>
 
+#include <veisph/constitutive_model.h>
 #include <veisph/kernel.h>
 #include <veisph/parameters.h>
 
@@ -93,6 +94,9 @@ namespace veisph
                         "dt <= C h^2 / nu with the total kinematic viscosity nu = 1/Re.");
       prm.declare_entry("Force coefficient", "0.25", Patterns::Double(0), "dt <= C sqrt(h / max|f|).");
       prm.declare_entry("Maximum time step", "1.0", Patterns::Double(0), "Upper bound for dt.");
+      prm.declare_entry("Elastic coefficient", "0.5", Patterns::Double(0),
+                        "Viscoelastic scenes: dt <= C h / c_e with the elastic shear-wave speed "
+                        "c_e = sqrt((1 - beta)/(Re Wi)).");
       prm.declare_entry("Maximum steps", "0", Patterns::Integer(0),
                         "Stop after this many steps (0: no limit; End time still applies).");
     }
@@ -130,8 +134,19 @@ namespace veisph
       prm.declare_entry("Prandtl number", "1.0", Patterns::Double(0), "Pr; Re = sqrt(Ra/Pr).");
       prm.declare_entry("Rayleigh number", "1.0", Patterns::Double(0), "Ra; Re = sqrt(Ra/Pr).");
       prm.declare_entry("Elasticity number", "0.0", Patterns::Double(0), "El; Wi = El Re.");
-      prm.declare_entry("Constitutive model", "newtonian", Patterns::Selection("newtonian"),
-                        "Constitutive model. A Newtonian scene uses the total viscosity 1/Re.");
+      prm.declare_entry("Constitutive model", "newtonian", Patterns::Selection(ConstitutiveModel::pattern_names()),
+                        "Constitutive model (VEISPH description, Table I). A Newtonian scene uses the total "
+                        "viscosity 1/Re and stores no conformation tensor.");
+      prm.declare_entry("FENE L2", "100", Patterns::Double(0),
+                        "Extensibility L^2 of FENE-P and FENE-CR; must be > 2 (tr A = 2 at rest in 2D).");
+      prm.declare_entry("PTT epsilon", "0.25", Patterns::Double(0), "Nonlinearity epsilon >= 0 of the PTT models.");
+      prm.declare_entry("Giesekus alpha", "0.1", Patterns::Double(0, 0.5), "Mobility alpha of Giesekus, 0 < alpha <= 0.5.");
+      prm.declare_entry("EVSS alpha", "0", Patterns::Double(0),
+                        "alpha_evss of the elasto-viscous stress splitting (VEISPH description, section III): "
+                        "solvent viscosity (beta + alpha)/Re, polymer term div(tau_p - alpha Wi/(1-beta) (grad u + "
+                        "grad u^T)). 0 switches it off.");
+      prm.declare_entry("Conformation formulation", "log", Patterns::Selection("log|plain"),
+                        "Evolve the matrix logarithm of A (Fattal & Kupferman) or A itself (for comparison).");
       prm.declare_entry("Body force", "0; 0", Patterns::Anything(),
                         "Body force f = (f_x; f_y) as expressions of x, y and t (muparser syntax).");
       prm.declare_entry("ALE velocity correction", "true", Patterns::Bool(),
@@ -201,7 +216,7 @@ namespace veisph
       prm.declare_entry("Write particles", "true", Patterns::Bool(), "Write solution-NNNNN.pvtu files.");
       prm.declare_entry("Progress interval", "100", Patterns::Integer(1), "Steps between progress lines.");
       prm.declare_entry("Reference solution", "none",
-                        Patterns::Selection("none|taylor green|poiseuille|plane couette"),
+                        Patterns::Selection("none|taylor green|poiseuille|plane couette|waters king"),
                         "Analytic solution to compare with at every output time (errors.csv).");
       prm.declare_entry("Error bound", "0", Patterns::Double(0),
                         "If > 0: the run fails unless the velocity L-infinity error (relative to the analytic maximum "
@@ -225,12 +240,14 @@ namespace veisph
     time.viscous_coefficient = prm.get_double("Viscous coefficient");
     time.force_coefficient   = prm.get_double("Force coefficient");
     time.maximum_time_step   = prm.get_double("Maximum time step");
+    time.elastic_coefficient = prm.get_double("Elastic coefficient");
     time.maximum_steps       = prm.get_integer("Maximum steps");
     prm.leave_subsection();
     require_positive(time.cfl_coefficient, source, "Time", "CFL coefficient");
     require_positive(time.viscous_coefficient, source, "Time", "Viscous coefficient");
     require_positive(time.force_coefficient, source, "Time", "Force coefficient");
     require_positive(time.maximum_time_step, source, "Time", "Maximum time step");
+    require_positive(time.elastic_coefficient, source, "Time", "Elastic coefficient");
 
     prm.enter_subsection("Discretisation");
     discretisation.particle_spacing       = prm.get_double("Particle spacing");
@@ -254,12 +271,33 @@ namespace veisph
     physics.rayleigh_number   = prm.get_double("Rayleigh number");
     physics.elasticity_number = prm.get_double("Elasticity number");
     physics.model             = prm.get("Constitutive model");
+    physics.fene_L2           = prm.get_double("FENE L2");
+    physics.ptt_epsilon       = prm.get_double("PTT epsilon");
+    physics.giesekus_alpha    = prm.get_double("Giesekus alpha");
+    physics.evss_alpha        = prm.get_double("EVSS alpha");
+    physics.formulation       = prm.get("Conformation formulation");
     physics.body_force        = prm.get("Body force");
     physics.ale_correction    = prm.get_bool("ALE velocity correction");
     prm.leave_subsection();
     require_positive(physics.prandtl_number, source, "Physics", "Prandtl number");
     require_positive(physics.rayleigh_number, source, "Physics", "Rayleigh number");
     check_expression(physics.body_force, 2, source, "Physics", "Body force");
+    if (physics.model != "newtonian")
+      {
+        if (!(physics.elasticity_number > 0))
+          input_error(source, "Physics", "Elasticity number",
+                      "a viscoelastic model needs El > 0 (Wi = El Re is the relaxation time)");
+        if (!(physics.viscosity_ratio < 1))
+          input_error(source, "Physics", "Viscosity ratio",
+                      "a viscoelastic model needs beta < 1 (beta = 1 leaves no polymer viscosity)");
+        if ((physics.model == "fene-p" || physics.model == "fene-cr") && !(physics.fene_L2 > 2))
+          input_error(source, "Physics", "FENE L2", "must be > 2 (tr A = 2 at rest), got " +
+                                                       std::to_string(physics.fene_L2));
+        if (physics.model == "giesekus" && !(physics.giesekus_alpha > 0))
+          input_error(source, "Physics", "Giesekus alpha", "must satisfy 0 < alpha <= 0.5");
+      }
+    else if (physics.evss_alpha > 0)
+      input_error(source, "Physics", "EVSS alpha", "applies to viscoelastic models only; set it to 0");
 
     prm.enter_subsection("Initial conditions");
     initial_conditions.velocity     = prm.get("Velocity");

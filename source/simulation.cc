@@ -10,6 +10,8 @@
 
 #include <veisph/analytic.h>
 #include <veisph/candidates.h>
+#include <veisph/conformation.h>
+#include <veisph/constitutive_model.h>
 #include <veisph/geometry.h>
 #include <veisph/kernel.h>
 #include <veisph/mirrors.h>
@@ -23,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace veisph
@@ -77,6 +80,7 @@ namespace veisph
     double compute_time_step() const;
     void reflect_escapees(std::vector<Point2> &x) const;
     void correct_wall_mirrors(const double t);
+    void update_polymer_stress(const double dt);
 
     MPI_Comm           communicator;
     unsigned int       rank;
@@ -103,7 +107,13 @@ namespace veisph
     bool                            wall_curvature = false;
     unsigned int                    pressure_gradient_offset = 0;
 
-    double       dx = 0, h = 0, volume = 0, viscosity = 0;
+    /** viscosity: the total 1/Re; momentum_viscosity: the predictor's (1/Re, or (beta + alpha_evss)/Re). */
+    double       dx = 0, h = 0, volume = 0, viscosity = 0, momentum_viscosity = 0;
+    ConstitutiveModel model;
+    bool              viscoelastic        = false;
+    unsigned int      conformation_offset = 0;
+    double            polymer_coefficient = 0;
+    double            max_trace = 0, min_eigenvalue = 0;
     double       time = 0;
     unsigned int step = 0;
     unsigned int output_counter = 0;
@@ -124,7 +134,9 @@ namespace veisph
 
     // scratch
     std::vector<Vector2> u_old, u_star, u_cand, delta_r, lap_u, grad_p, force_at;
-    std::vector<Matrix2> grad_u;
+    std::vector<Matrix2> grad_u, stress_real, stress_cand;
+    std::vector<Vector2> polymer_force;
+    std::vector<double>  stress_buffer;
     std::vector<double>  div_u, pressure, p_cand, ghost_buffer, pressure_weights;
     std::vector<Point2>  x_old;
 
@@ -174,6 +186,14 @@ namespace veisph
     h               = kernel.smoothing_length();
     volume          = dx * dx;
     viscosity       = 1.0 / prm.physics.reynolds_number();
+    model           = ConstitutiveModel(ConstitutiveModel::parse_type(prm.physics.model), prm.physics.fene_L2,
+                              prm.physics.ptt_epsilon, prm.physics.giesekus_alpha);
+    viscoelastic    = model.is_viscoelastic();
+    momentum_viscosity =
+      viscoelastic ? (prm.physics.viscosity_ratio + prm.physics.evss_alpha) / prm.physics.reynolds_number() : viscosity;
+    if (viscoelastic)
+      polymer_coefficient = (1 - prm.physics.viscosity_ratio) /
+                            (prm.physics.reynolds_number() * prm.physics.weissenberg_number());
     laplacian_type  = operators::parse_laplacian(prm.discretisation.laplacian);
 
     body_force       = make_function(prm.physics.body_force, 2);
@@ -247,6 +267,9 @@ namespace veisph
       }
     if (wall_curvature)
       pressure_gradient_offset = layout.add("pressure_gradient", 2, true);
+    if (viscoelastic)
+      conformation_offset = layout.add("conformation", 4, false);
+
 
     particles = std::make_unique<ParticleSystem>(communicator, *geometry, dx, kernel.support_radius(),
                                                  prm.discretisation.cell_width_factor, layout, prm.source);
@@ -259,6 +282,14 @@ namespace veisph
         props[pressure_offset]     = 0;
         if (wall_curvature)
           props[pressure_gradient_offset] = props[pressure_gradient_offset + 1] = 0;
+        if (viscoelastic)
+          {
+            const SymmetricMatrix2 A0 = model.rest_state();
+            props[conformation_offset]     = A0[0][0];
+            props[conformation_offset + 1] = A0[0][1];
+            props[conformation_offset + 2] = A0[1][0];
+            props[conformation_offset + 3] = A0[1][1];
+          }
       });
     AssertThrow(particles->n_global_particles() > 0,
                 ExcMessage("Invalid input in " + prm.source +
@@ -276,14 +307,18 @@ namespace veisph
           << ")\n"
           << "  Re = " << prm.physics.reynolds_number() << ", Wi = " << prm.physics.weissenberg_number()
           << ", beta = " << prm.physics.viscosity_ratio << ", model " << prm.physics.model
-          << " (kinematic viscosity " << viscosity << ")\n"
+          << " (kinematic viscosity " << viscosity;
+    if (viscoelastic)
+      pcout << ", solvent " << momentum_viscosity << ", " << prm.physics.formulation << " conformation";
+    pcout << ")\n"
           << "  output in " << dir << std::endl;
 
     if (rank == 0)
       {
         statistics.open(dir + "/statistics.csv");
         statistics << "step,time,dt,particles,ppe_iterations,ppe_residual,kinetic_energy,max_speed,max_shift,"
-                      "mirrors,wall_seconds\n";
+                      "mirrors,wall_seconds"
+                   << (viscoelastic ? ",max_trace,min_eigenvalue" : "") << "\n";
         statistics.flush();
         if (prm.output.reference_solution != "none")
           {
@@ -324,6 +359,13 @@ namespace veisph
     dt             = std::min(dt, t.cfl_coefficient * h / std::max(umax, 1e-10));
     if (fmax > 0)
       dt = std::min(dt, t.force_coefficient * std::sqrt(h / fmax));
+    if (viscoelastic)
+      {
+        const double beta = parameters.physics.viscosity_ratio;
+        const double wave = std::sqrt((1 - beta) / (parameters.physics.reynolds_number() *
+                                                     parameters.physics.weissenberg_number()));
+        dt = std::min(dt, t.elastic_coefficient * h / wave);
+      }
     // land exactly on output times and the end time
     const double next_stop = std::min(next_output_time, t.end_time);
     if (next_stop - time < dt * (1 + 1e-9))
@@ -368,7 +410,10 @@ namespace veisph
   Simulation::Implementation::correct_wall_mirrors(const double t)
   {
     // At a no-slip wall moving at constant speed the momentum equation reduces
-    // to nu d^2 u_t / dn^2 = d p / dt - f_t. The odd reflection u_m = 2 U_w - u
+    // to nu d^2 u_t / dn^2 = d p / dt - f_t. For a viscoelastic fluid the
+    // total viscosity nu = 1/Re is used: in steady shear the polymer shear
+    // stress adds (1 - beta)/Re to the solvent's beta/Re (exact for
+    // Oldroyd-B); feeding back the lagged polymer force instead was unstable. The odd reflection u_m = 2 U_w - u
     // implies a zero curvature there; adding (dp/dt - f_t) d^2 / nu to the
     // mirror's tangential velocity makes the mirror carry the quadratic
     // extension of the profile instead (d: distance of the parent from the
@@ -386,9 +431,85 @@ namespace veisph
           const double *     gp   = &real.properties[std::size_t(src) * np + pressure_gradient_offset];
           const Vector2      f    = constant_force ? force_value :
                                                     Vector2({body_force->value(x, 0), body_force->value(x, 1)});
-          const double       curv = ((gp[0] - f[0]) * tang[0] + (gp[1] - f[1]) * tang[1]) / viscosity;
+          const Vector2 g({gp[0] - f[0], gp[1] - f[1]});
+          const double  curv = (g * tang) / viscosity;
           candidates.velocity_offset[c] += (curv * d * d) * tang;
         }
+  }
+
+
+
+  void
+  Simulation::Implementation::update_polymer_stress(const double dt)
+  {
+    // Conformation A^n -> A^{n+1} per owned particle (log or plain
+    // formulation), polymer stress tau_p = f_S(A) with the EVSS split
+    // Phi = tau_p - alpha Wi/(1 - beta) (grad u + grad u^T), ghosts and mirrors
+    // of Phi, and the polymer force c_p div Phi.
+    TimerOutput::Scope scope(*timer, "polymer stress");
+    const unsigned int np      = layout.n_properties;
+    const unsigned int n_local = real.n_local;
+    const unsigned int n_real  = real.size();
+    const auto &       phys    = parameters.physics;
+    const double       Wi      = phys.weissenberg_number();
+    const double       evss    = phys.evss_alpha * Wi / (1 - phys.viscosity_ratio);
+    const bool         log_form = phys.formulation == "log";
+    stress_buffer.resize(std::size_t(n_real) * 4);
+    double       trace_max = 0, eig_min = std::numeric_limits<double>::max();
+    unsigned int bad_id = std::numeric_limits<unsigned int>::max();
+    for (unsigned int i = 0; i < n_local; ++i)
+      {
+        double *         a = &real.properties[std::size_t(i) * np + conformation_offset];
+        SymmetricMatrix2 A;
+        A[0][0] = a[0];
+        A[0][1] = a[1];
+        A[1][1] = a[3];
+        if (log_form)
+          {
+            SymmetricMatrix2 Psi = conformation::log(A);
+            conformation::advance_log_conformation(Psi, grad_u[i], model, Wi, dt);
+            A = conformation::exp(Psi);
+          }
+        else
+          conformation::advance_conformation(A, grad_u[i], model, Wi, dt);
+        const double tr   = trace(A);
+        const double lmin = conformation::min_eigenvalue(A);
+        if (!(std::isfinite(tr) && std::isfinite(lmin) && lmin > 0 && tr < 1e12))
+          bad_id = std::min(bad_id, real.id[i]);
+        trace_max = std::max(trace_max, tr);
+        eig_min   = std::min(eig_min, lmin);
+        a[0]      = A[0][0];
+        a[1] = a[2] = A[0][1];
+        a[3]      = A[1][1];
+        const SymmetricMatrix2 tau = model.strain_function(A);
+        Matrix2                phi;
+        for (unsigned int r = 0; r < dim; ++r)
+          for (unsigned int c = 0; c < dim; ++c)
+            phi[r][c] = tau[r][c] - evss * (grad_u[i][r][c] + grad_u[i][c][r]);
+        for (unsigned int q = 0; q < 4; ++q)
+          stress_buffer[4 * i + q] = phi[q / 2][q % 2];
+      }
+    max_trace      = Utilities::MPI::max(trace_max, communicator);
+    min_eigenvalue = Utilities::MPI::min(eig_min, communicator);
+    bad_id         = Utilities::MPI::min(bad_id, communicator);
+    if (bad_id != std::numeric_limits<unsigned int>::max())
+      {
+        std::ostringstream message;
+        message << "the conformation tensor lost positive definiteness or blew up (" << phys.formulation
+                << " formulation) at step " << step + 1 << ", t = " << time + dt << ": first at particle id "
+                << bad_id << "; min eigenvalue " << min_eigenvalue << ", max tr A " << max_trace
+                << ". Reduce the time step or use 'Conformation formulation = log'.";
+        AssertThrow(false, ExcMessage(message.str()));
+      }
+    particles->update_ghosts(stress_buffer, 4);
+    stress_real.resize(n_real);
+    for (unsigned int i = 0; i < n_real; ++i)
+      for (unsigned int q = 0; q < 4; ++q)
+        stress_real[i][q / 2][q % 2] = stress_buffer[4 * i + q];
+    candidates.expand_stress(stress_real, stress_cand);
+    operators::tensor_divergence(neighbours, stress_cand, polymer_force);
+    for (unsigned int i = 0; i < n_local; ++i)
+      polymer_force[i] *= polymer_coefficient;
   }
 
 
@@ -490,12 +611,17 @@ namespace veisph
       candidates.expand_velocity(u_old, u_cand);
       operators::laplacian(neighbours, u_cand, lap_u);
       u_star.resize(n_real);
-      if (parameters.physics.ale_correction && parameters.shifting.enable)
+      const bool ale = parameters.physics.ale_correction && parameters.shifting.enable;
+      if (ale || viscoelastic)
         operators::velocity_gradient(neighbours, u_cand, grad_u);
+      if (viscoelastic)
+        update_polymer_stress(dt);
       for (unsigned int i = 0; i < n_local; ++i)
         {
-          u_star[i] = u_old[i] + dt * viscosity * lap_u[i];
-          if (parameters.physics.ale_correction && parameters.shifting.enable)
+          u_star[i] = u_old[i] + dt * momentum_viscosity * lap_u[i];
+          if (viscoelastic)
+            u_star[i] += dt * polymer_force[i];
+          if (ale)
             u_star[i] += grad_u[i] * delta_r[i];
         }
       ghost_buffer.resize(std::size_t(n_real) * 2);
@@ -589,7 +715,10 @@ namespace veisph
         statistics << step << ',' << std::setprecision(10) << time << ',' << last_dt << ',' << n << ','
                    << last_solve.iterations << ',' << std::setprecision(4) << last_solve.residual << ','
                    << std::setprecision(10) << ke << ',' << umax << ',' << std::setprecision(4) << max_shift << ','
-                   << n_mirrors << ',' << std::setprecision(6) << wall << '\n';
+                   << n_mirrors << ',' << std::setprecision(6) << wall;
+        if (viscoelastic)
+          statistics << ',' << std::setprecision(8) << max_trace << ',' << min_eigenvalue;
+        statistics << '\n';
         statistics.flush();
       }
     if (step % parameters.output.progress_interval == 0 && !parameters.output.test_mode)
@@ -646,6 +775,9 @@ namespace veisph
               ua = analytic::taylor_green(x, time, viscosity);
             else if (prm.output.reference_solution == "poiseuille")
               ua[0] = analytic::poiseuille(x[1], time, y0, H, force_value[0], viscosity);
+            else if (prm.output.reference_solution == "waters king")
+              ua[0] = analytic::waters_king(x[1], time, y0, H, force_value[0], prm.physics.reynolds_number(),
+                                            prm.physics.weissenberg_number(), prm.physics.viscosity_ratio);
             else
               ua[0] = analytic::plane_couette(x[1], time, y0, H, ub, ut, viscosity);
             const Vector2 err = Vector2({u[0], u[1]}) - ua;

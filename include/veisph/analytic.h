@@ -28,6 +28,20 @@ namespace veisph
     poiseuille(const double y, const double t, const double y0, const double H, const double f, const double nu);
 
     /**
+     * Start-up of Oldroyd-B channel flow (Waters & King 1970) between walls
+     * at y0 and y0 + H driven by a body force f along x, from rest, in
+     * VEISPH units (total viscosity 1/Re, relaxation time Wi, viscosity
+     * ratio beta). Each mode obeys Wi G'' + (1 + beta Wi k^2/Re) G' + (k^2/Re) G = 0
+     * with k = N/H, G(0) = 1, G'(0) = -k^2/Re; the two-root form
+     * G = [(G'(0) - r-) e^{r+ t} - (G'(0) - r+) e^{r- t}]/(r+ - r-) is evaluated
+     * in complex arithmetic (no overflow). u = (f Re H^2/8)[4e(1-e) - 32 sum sin(N e)/N^3 G(t)].
+     * For Wi = 0 this is the Newtonian solution.
+     */
+    double
+    waters_king(const double y, const double t, const double y0, const double H, const double f, const double Re,
+                const double Wi, const double beta);
+
+    /**
      * Start-up of plane Couette flow between walls at y0 (speed ub along x)
      * and y0 + H (speed ut), from rest:
      * u = ub + (ut - ub) e + sum_n b_n sin(n pi e) exp(-n^2 pi^2 nu t / H^2),

@@ -37,6 +37,8 @@ namespace veisph
     std::vector<Point2>        position;
     std::vector<unsigned int>  source;
     std::vector<CandidateKind> kind;
+    /** The kind of the mirror a periodic image was made from (its own kind otherwise). */
+    std::vector<CandidateKind> base_kind;
     std::vector<Matrix2>       velocity_map;
     std::vector<Vector2>       velocity_offset;
     std::vector<double>        pressure_offset;
@@ -76,6 +78,18 @@ namespace veisph
     /** Expand a per-real-particle pressure to all candidates (adds the pressure offsets). */
     void
     expand_pressure(const std::vector<double> &real_values, std::vector<double> &values) const;
+
+    /**
+     * Expand a per-real-particle tensor (the polymer stress) to all
+     * candidates with the reference code's mirror rules (method.md section 8):
+     * periodic images copy it; a wall or circle mirror writes it in the frame
+     * Q = [n t], negates the normal row (T_nn, T_nt) and rotates back, so
+     * that the momentum sums see an even reflection of the shear and normal
+     * stresses along the wall; a corner mirror negates it. The mirror tensors
+     * are in general not symmetric.
+     */
+    void
+    expand_stress(const std::vector<Matrix2> &real_values, std::vector<Matrix2> &values) const;
 
     /** Expand a scalar that is simply copied (periodic, even reflection). */
     void

@@ -69,6 +69,10 @@ namespace veisph
     void
     velocity_gradient(const NeighbourList &nl, const std::vector<Vector2> &u, std::vector<Matrix2> &grad);
 
+    /** Tensor divergence (<div tau>_i)_a = sum_j sum_b (tau_j - tau_i)_ab (Gc_ij)_b (second index contracted). */
+    void
+    tensor_divergence(const NeighbourList &nl, const std::vector<Matrix2> &tau, std::vector<Vector2> &div);
+
     /** <lap phi>_i = sum_j L_ij (phi_j - phi_i). */
     void
     laplacian(const NeighbourList &nl, const std::vector<double> &phi, std::vector<double> &lap);

@@ -32,6 +32,7 @@ namespace veisph
       double       cfl_coefficient     = 0.2;
       double       viscous_coefficient = 0.2;
       double       force_coefficient   = 0.25;
+      double       elastic_coefficient = 0.5;
       double       maximum_time_step   = 1.0;
       unsigned int maximum_steps       = 0;
     } time;
@@ -55,6 +56,11 @@ namespace veisph
       double      rayleigh_number   = 1.0;
       double      elasticity_number = 0.0;
       std::string model             = "newtonian";
+      double      fene_L2           = 100;
+      double      ptt_epsilon       = 0.25;
+      double      giesekus_alpha    = 0.1;
+      double      evss_alpha        = 0;
+      std::string formulation       = "log";
       std::string body_force        = "0; 0";
       bool        ale_correction    = true;
 
