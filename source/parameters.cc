@@ -217,7 +217,10 @@ namespace veisph
       prm.declare_entry("Progress interval", "100", Patterns::Integer(1), "Steps between progress lines.");
       prm.declare_entry("Reference solution", "none",
                         Patterns::Selection("none|taylor green|poiseuille|plane couette|waters king"),
-                        "Analytic solution to compare with at every output time (errors.csv).");
+                        "Analytic solution to compare with at every output time (errors.csv): 'taylor green' (unit "
+                        "periodic box), 'poiseuille' (Newtonian start-up between the bottom and top walls, driven "
+                        "by the x body force), 'plane couette' (start-up between the moving bottom and top walls), "
+                        "'waters king' (Oldroyd-B channel start-up).");
       prm.declare_entry("Error bound", "0", Patterns::Double(0),
                         "If > 0: the run fails unless the velocity L-infinity error (relative to the analytic maximum "
                         "speed) stays at most this at every output time after t = 0.");
