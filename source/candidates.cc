@@ -24,6 +24,7 @@ namespace veisph
     velocity_offset.assign(n_real, Vector2());
     pressure_offset.assign(n_real, 0.0);
     normal.assign(n_real, Vector2());
+    shift.assign(n_real, Vector2());
     key.resize(n_real);
     for (unsigned int i = 0; i < n_real; ++i)
       {
@@ -69,6 +70,7 @@ namespace veisph
     velocity_offset.push_back(map * velocity_offset[parent] + offset);
     pressure_offset.push_back(pressure_offset[parent] + dp);
     normal.push_back(k == CandidateKind::periodic_image ? normal[parent] : n);
+    shift.push_back(k == CandidateKind::periodic_image ? Vector2(shift[parent] + (x - position[parent])) : shift[parent]);
     // key = global id (32 bits) | mirror code (16 bits) | image code (4 bits):
     // mirrors are made from real particles, images from reals or mirrors.
     if (k == CandidateKind::periodic_image)

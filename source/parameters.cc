@@ -145,6 +145,10 @@ namespace veisph
                         "alpha_evss of the elasto-viscous stress splitting (VEISPH description, section III): "
                         "solvent viscosity (beta + alpha)/Re, polymer term div(tau_p - alpha Wi/(1-beta) (grad u + "
                         "grad u^T)). 0 switches it off.");
+      prm.declare_entry("Mirror stress", "extrapolate", Patterns::Selection("extrapolate|reflect"),
+                        "Polymer stress of mirror particles: 'extrapolate' (Taylor extension of the source's stress "
+                        "with its previous-step gradient; the constitutive equation takes no wall condition) or "
+                        "'reflect' (the reference code's rule: normal row negated in the wall frame).");
       prm.declare_entry("Conformation formulation", "log", Patterns::Selection("log|plain"),
                         "Evolve the matrix logarithm of A (Fattal & Kupferman) or A itself (for comparison).");
       prm.declare_entry("Body force", "0; 0", Patterns::Anything(),
@@ -279,6 +283,7 @@ namespace veisph
     physics.giesekus_alpha    = prm.get_double("Giesekus alpha");
     physics.evss_alpha        = prm.get_double("EVSS alpha");
     physics.formulation       = prm.get("Conformation formulation");
+    physics.mirror_stress     = prm.get("Mirror stress");
     physics.body_force        = prm.get("Body force");
     physics.ale_correction    = prm.get_bool("ALE velocity correction");
     prm.leave_subsection();

@@ -136,7 +136,10 @@ namespace veisph
     std::vector<Vector2> u_old, u_star, u_cand, delta_r, lap_u, grad_p, force_at;
     std::vector<Matrix2> grad_u, stress_real, stress_cand;
     std::vector<Vector2> polymer_force;
-    std::vector<double>  stress_buffer;
+    std::vector<double>  stress_buffer, stress_gradient_buffer, component_values;
+    std::vector<Vector2> component_gradient;
+    bool                 extrapolate_stress = false;
+    unsigned int         stress_gradient_offset = 0;
     std::vector<double>  div_u, pressure, p_cand, ghost_buffer, pressure_weights;
     std::vector<Point2>  x_old;
 
@@ -269,6 +272,9 @@ namespace veisph
       pressure_gradient_offset = layout.add("pressure_gradient", 2, true);
     if (viscoelastic)
       conformation_offset = layout.add("conformation", 4, false);
+    extrapolate_stress = viscoelastic && prm.physics.mirror_stress == "extrapolate";
+    if (extrapolate_stress)
+      stress_gradient_offset = layout.add("stress_gradient", 8, false);
 
 
     particles = std::make_unique<ParticleSystem>(communicator, *geometry, dx, kernel.support_radius(),
@@ -289,6 +295,9 @@ namespace veisph
             props[conformation_offset + 1] = A0[0][1];
             props[conformation_offset + 2] = A0[1][0];
             props[conformation_offset + 3] = A0[1][1];
+            if (extrapolate_stress)
+              for (unsigned int q = 0; q < 8; ++q)
+                props[stress_gradient_offset + q] = 0;
           }
       });
     AssertThrow(particles->n_global_particles() > 0,
@@ -455,6 +464,7 @@ namespace veisph
     const double       evss    = phys.evss_alpha * Wi / (1 - phys.viscosity_ratio);
     const bool         log_form = phys.formulation == "log";
     stress_buffer.resize(std::size_t(n_real) * 4);
+    stress_gradient_buffer.resize(std::size_t(n_real) * 8);
     double       trace_max = 0, eig_min = std::numeric_limits<double>::max();
     unsigned int bad_id = std::numeric_limits<unsigned int>::max();
     for (unsigned int i = 0; i < n_local; ++i)
@@ -506,8 +516,48 @@ namespace veisph
     for (unsigned int i = 0; i < n_real; ++i)
       for (unsigned int q = 0; q < 4; ++q)
         stress_real[i][q / 2][q % 2] = stress_buffer[4 * i + q];
-    candidates.expand_stress(stress_real, stress_cand);
+    if (extrapolate_stress)
+      {
+        // mirrors carry the Taylor extension tau_src + grad tau_src . (x_m - x_src)
+        // with the source's gradient from the previous step; periodic images
+        // copy their source (kind real at the source's own position)
+        for (unsigned int i = 0; i < n_real; ++i)
+          for (unsigned int q = 0; q < 8; ++q)
+            stress_gradient_buffer[8 * i + q] =
+              real.properties[std::size_t(i) * np + stress_gradient_offset + q];
+        stress_cand.resize(candidates.size());
+        for (unsigned int c = 0; c < candidates.size(); ++c)
+          {
+            const unsigned int src = candidates.source[c];
+            stress_cand[c]         = stress_real[src];
+            if (candidates.base_kind[c] == CandidateKind::real)
+              continue;
+            // position of the mirror relative to its source, without periodic shifts
+            const Vector2 offset = candidates.position[c] - candidates.shift[c] - real.position[src];
+            for (unsigned int q = 0; q < 4; ++q)
+              stress_cand[c][q / 2][q % 2] += stress_gradient_buffer[8 * src + 2 * q] * offset[0] +
+                                              stress_gradient_buffer[8 * src + 2 * q + 1] * offset[1];
+          }
+      }
+    else
+      candidates.expand_stress(stress_real, stress_cand);
     operators::tensor_divergence(neighbours, stress_cand, polymer_force);
+    if (extrapolate_stress)
+      {
+        // gradients of the four components at the owned particles, for the next step
+        for (unsigned int q = 0; q < 4; ++q)
+          {
+            component_values.resize(candidates.size());
+            for (unsigned int c = 0; c < candidates.size(); ++c)
+              component_values[c] = stress_cand[c][q / 2][q % 2];
+            operators::gradient(neighbours, component_values, component_gradient);
+            for (unsigned int i = 0; i < n_local; ++i)
+              {
+                real.properties[std::size_t(i) * np + stress_gradient_offset + 2 * q]     = component_gradient[i][0];
+                real.properties[std::size_t(i) * np + stress_gradient_offset + 2 * q + 1] = component_gradient[i][1];
+              }
+          }
+      }
     for (unsigned int i = 0; i < n_local; ++i)
       polymer_force[i] *= polymer_coefficient;
   }

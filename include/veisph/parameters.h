@@ -61,6 +61,7 @@ namespace veisph
       double      giesekus_alpha    = 0.1;
       double      evss_alpha        = 0;
       std::string formulation       = "log";
+      std::string mirror_stress     = "extrapolate";
       std::string body_force        = "0; 0";
       bool        ale_correction    = true;
 
