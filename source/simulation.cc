@@ -844,8 +844,10 @@ namespace veisph
         amax     = Utilities::MPI::max(amax, communicator);
         ke       = Utilities::MPI::sum(ke, communicator);
         ke_exact = Utilities::MPI::sum(ke_exact, communicator);
-        const double l2   = a2 > 1e-16 ? std::sqrt(e2 / a2) : std::sqrt(e2);
-        const double linf = amax > 1e-10 ? emax / amax : emax;
+        // relative errors, absolute ones while the analytic field is still zero
+        const bool   at_rest = amax <= 1e-10;
+        const double l2      = at_rest ? std::sqrt(e2 * volume) : std::sqrt(e2 / a2);
+        const double linf    = at_rest ? emax : emax / amax;
         if (time > 0)
           max_linf_error = std::max(max_linf_error, linf);
         if (prm.output.test_mode && time > 0)
@@ -855,8 +857,7 @@ namespace veisph
         if (rank == 0)
           {
             errors << std::setprecision(10) << time << ',' << std::setprecision(6)
-                   << (a2 > 1e-16 ? std::sqrt(e2 / a2) : std::sqrt(e2)) << ','
-                   << (amax > 1e-10 ? emax / amax : emax) << ','
+                   << l2 << ',' << linf << ','
                    << std::setprecision(10) << ke << ',' << ke_exact << '\n';
             errors.flush();
           }
