@@ -94,6 +94,9 @@ namespace veisph
                         "dt <= C h^2 / nu with the total kinematic viscosity nu = 1/Re.");
       prm.declare_entry("Force coefficient", "0.25", Patterns::Double(0), "dt <= C sqrt(h / max|f|).");
       prm.declare_entry("Maximum time step", "1.0", Patterns::Double(0), "Upper bound for dt.");
+      prm.declare_entry("Maximum speed", "1e4", Patterns::Double(0),
+                        "The run stops with a blow-up message (step and time named) when max|u| exceeds this "
+                        "or is not finite; > 0.");
       prm.declare_entry("Elastic coefficient", "0.5", Patterns::Double(0),
                         "Viscoelastic scenes: dt <= C h / c_e with the elastic shear-wave speed "
                         "c_e = sqrt((1 - beta)/(Re Wi)).");
@@ -248,6 +251,7 @@ namespace veisph
     time.force_coefficient   = prm.get_double("Force coefficient");
     time.maximum_time_step   = prm.get_double("Maximum time step");
     time.elastic_coefficient = prm.get_double("Elastic coefficient");
+    time.maximum_speed       = prm.get_double("Maximum speed");
     time.maximum_steps       = prm.get_integer("Maximum steps");
     prm.leave_subsection();
     require_positive(time.cfl_coefficient, source, "Time", "CFL coefficient");
@@ -255,6 +259,7 @@ namespace veisph
     require_positive(time.force_coefficient, source, "Time", "Force coefficient");
     require_positive(time.maximum_time_step, source, "Time", "Maximum time step");
     require_positive(time.elastic_coefficient, source, "Time", "Elastic coefficient");
+    require_positive(time.maximum_speed, source, "Time", "Maximum speed");
 
     prm.enter_subsection("Discretisation");
     discretisation.particle_spacing       = prm.get_double("Particle spacing");

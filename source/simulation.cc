@@ -364,6 +364,10 @@ namespace veisph
     umax = std::sqrt(Utilities::MPI::max(umax, communicator));
     fmax = std::sqrt(Utilities::MPI::max(fmax, communicator));
     const auto &t  = parameters.time;
+    AssertThrow(std::isfinite(umax) && umax <= t.maximum_speed,
+                ExcMessage("Velocity blow-up: max |u| = " + std::to_string(umax) + " exceeds 'Maximum speed' (" +
+                           std::to_string(t.maximum_speed) + ", subsection Time) at step " + std::to_string(step) +
+                           ", t = " + std::to_string(time) + ". The last good state is in the output written before."));
     double      dt = std::min(t.maximum_time_step, t.viscous_coefficient * h * h / viscosity);
     dt             = std::min(dt, t.cfl_coefficient * h / std::max(umax, 1e-10));
     if (fmax > 0)

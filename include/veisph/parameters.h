@@ -33,6 +33,7 @@ namespace veisph
       double       viscous_coefficient = 0.2;
       double       force_coefficient   = 0.25;
       double       elastic_coefficient = 0.5;
+      double       maximum_speed       = 1e4;
       double       maximum_time_step   = 1.0;
       unsigned int maximum_steps       = 0;
     } time;
