@@ -66,11 +66,20 @@ def main():
     parser.add_argument("--timeout", type=float, default=1800)
     parser.add_argument("--wi", default="0.5,1,2,5,10,50")
     parser.add_argument("--models", default="oldroyd b")
+    parser.add_argument("--plot-only", action="store_true", help="redraw the map from the existing CSV")
     args = parser.parse_args()
     workdir = HERE / "runs" / "stability"
     results = HERE / "results"
     results.mkdir(parents=True, exist_ok=True)
     rows = []
+    if args.plot_only:
+        with open(results / "viscoelastic_stability.csv") as f:
+            for r in csv.DictReader(f):
+                rows.append({"model": r["model"], "Wi": float(r["Wi"]), "beta": float(r["beta"]),
+                             "evss_alpha": float(r["evss_alpha"]), "formulation": r["formulation"],
+                             "bounded": int(r["bounded"])})
+        plot(rows, args, results)
+        return
     for model in args.models.split(","):
         for beta, evss in [(0.1, 0.0), (0.01, 0.0), (0.01, 0.05)]:
             for formulation in ["log", "plain"]:
@@ -86,7 +95,11 @@ def main():
         writer.writeheader()
         for row in rows:
             writer.writerow({k: row.get(k, "") for k in keys})
-    # map: one row of markers per (model, beta, evss, formulation), Wi along x
+    plot(rows, args, results)
+
+
+def plot(rows, args, results):
+    """Map: one row of markers per (model, beta, evss, formulation), Wi along x."""
     labels = sorted({(r["model"], r["beta"], r["evss_alpha"], r["formulation"]) for r in rows})
     fig, ax = plt.subplots(figsize=(7, 0.5 * len(labels) + 1.5))
     for k, label in enumerate(labels):
@@ -98,7 +111,8 @@ def main():
     ax.set_yticklabels([f"{m}, β={b:g}, α_evss={e:g}, {f}" for m, b, e, f in labels])
     ax.set_xscale("log")
     ax.set_xlabel("Wi")
-    ax.set_title(f"Poiseuille start-up, dx = {args.dx:g}, to t = {args.end:g}: o bounded, x failed")
+    ax.set_title(f"Poiseuille start-up, dx = {args.dx:g}, to t = {args.end:g}\n"
+                 "green o: bounded, red x: stopped (loss of positive definiteness)", fontsize=10)
     fig.tight_layout()
     fig.savefig(results / "viscoelastic_stability.png", dpi=120)
     print("wrote", results / "viscoelastic_stability.csv", results / "viscoelastic_stability.png")
