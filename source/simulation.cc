@@ -605,7 +605,7 @@ namespace veisph
 
     // 2. mirrors, periodic images, neighbour lists, corrections
     {
-      TimerOutput::Scope scope(*timer, "mirrors and neighbours");
+      TimerOutput::Scope scope(*timer, "mirrors");
       candidates.reset(real.position, real.id, n_local);
       body_force->set_time(t_new);
       mirrors::add_mirrors(*geometry, support, t_new,
@@ -621,7 +621,13 @@ namespace veisph
       if (candidates.owned_bounding_box(support, lo, hi))
         mirrors::add_periodic_images(*geometry, lo, hi, candidates);
       n_mirrors = candidates.size() - n_real;
+    }
+    {
+      TimerOutput::Scope scope(*timer, "neighbour lists");
       neighbours.build(candidates, kernel, volume);
+    }
+    {
+      TimerOutput::Scope scope(*timer, "corrections");
       operators::compute_corrections(neighbours, laplacian_type, h, parameters.discretisation.morris_regulariser);
       if (parameters.discretisation.pressure_laplacian != parameters.discretisation.laplacian)
         operators::morris_weights(neighbours, h, parameters.discretisation.morris_regulariser, pressure_weights);
@@ -911,12 +917,28 @@ namespace veisph
       }
     const auto wall  = s.timer->get_summary_data(TimerOutput::total_wall_time);
     const auto calls = s.timer->get_summary_data(TimerOutput::n_calls);
+    // peak resident memory (VmHWM) of each rank, in bytes
+    const auto   memory = Utilities::System::get_memory_stats;
+    Utilities::System::MemoryStats stats;
+    memory(stats);
+    const double peak_rss     = 1024.0 * stats.VmHWM;
+    const double peak_rss_sum = Utilities::MPI::sum(peak_rss, s.communicator);
+    const double peak_rss_max = Utilities::MPI::max(peak_rss, s.communicator);
     if (s.rank == 0)
       {
         std::ostringstream csv;
         csv << "section,calls,wall_seconds\n";
         for (const auto &entry : wall)
           csv << entry.first << ',' << calls.at(entry.first) << ',' << entry.second << '\n';
+        std::ostringstream summary;
+        summary << std::setprecision(12) << "quantity,value\n"
+                << "ranks," << Utilities::MPI::n_mpi_processes(s.communicator) << '\n'
+                << "steps," << s.step << '\n'
+                << "particles," << s.particles->n_global_particles() << '\n'
+                << "wall_seconds," << s.wall_clock.wall_time() << '\n'
+                << "peak_rss_bytes_sum_over_ranks," << peak_rss_sum << '\n'
+                << "peak_rss_bytes_max_rank," << peak_rss_max << '\n';
+        write_atomically(prm.output.directory + "/run_summary.csv", summary.str());
         write_atomically(prm.output.directory + "/timing.csv", csv.str());
       }
   }
