@@ -8,6 +8,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <veisph/parameters.h>
+#include <veisph/run_failure.h>
 #include <veisph/simulation.h>
 
 #include <chrono>
@@ -29,10 +30,21 @@ Options:
                          documentation in .prm syntax and exit
   --set "Sub/Entry=val"  override an entry after reading the file (repeatable;
                          nested subsections as "A/B/Entry=val")
+  --resume DIR           continue from a checkpoint: DIR is a checkpoint
+                         directory (OUTPUT/checkpoints/step-NNNNNNNNN) or an
+                         output directory (its latest complete checkpoint);
+                         same as --set "Checkpoint/Resume from=DIR"
 
 A run writes into the output directory (subsection Output, entry Directory):
 original.prm, used.prm, statistics.csv, errors.csv (cases with a reference
-solution), solution.pvd with solution-NNNNN.pvtu/.vtu, and timing.csv.
+solution), solution.pvd with solution-NNNNN.pvtu/.vtu, timing.csv,
+run_summary.csv and, with checkpointing on (subsection Checkpoint),
+checkpoints/step-NNNNNNNNN.
+
+Exit codes: 0 success; 1 invalid input (nothing was run); 3 the run failed
+(blow-up, loss of positive definiteness, PPE non-convergence, lost particles,
+failed verification): the last good state was written as output and as a
+checkpoint; 2 any other error (all ranks are ended).
 )";
 
   void
@@ -98,6 +110,11 @@ main(int argc, char **argv)
             }
           else if (arg.rfind("--set=", 0) == 0)
             overrides.push_back(arg.substr(6));
+          else if (arg == "--resume")
+            {
+              AssertThrow(a + 1 < argc, ExcMessage("Invalid input: --resume needs a checkpoint or output directory"));
+              overrides.push_back(std::string("Checkpoint/Resume from=") + argv[++a]);
+            }
           else if (arg.rfind("--", 0) == 0)
             {
               AssertThrow(false, ExcMessage("Invalid input: unknown option <" + arg + ">; see --help"));
@@ -166,6 +183,13 @@ main(int argc, char **argv)
   try
     {
       simulation->run();
+    }
+  catch (const veisph::RunFailure &e)
+    {
+      // raised on every rank alike: no rank is left waiting
+      if (rank == 0)
+        std::cerr << "\nveisph: run failed\n" << e.what() << std::endl;
+      return 3;
     }
   catch (const std::exception &e)
     {

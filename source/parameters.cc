@@ -235,6 +235,24 @@ namespace veisph
                         "Deterministic screen output for regression tests: no timings, errors printed to 2 digits.");
     }
     prm.leave_subsection();
+
+    prm.enter_subsection("Checkpoint");
+    {
+      prm.declare_entry("Interval steps", "0", Patterns::Integer(0),
+                        "Write a checkpoint every this many steps (0: not by step count).");
+      prm.declare_entry("Interval minutes", "0", Patterns::Double(0),
+                        "Write a checkpoint after this many wall-clock minutes since the last one (0: not by wall "
+                        "time).");
+      prm.declare_entry("Keep", "2", Patterns::Integer(1), "Number of checkpoints kept; older ones are removed.");
+      prm.declare_entry("At end", "true", Patterns::Bool(),
+                        "When checkpointing is on (an interval > 0), also write one when the run ends or fails. A "
+                        "failed run always writes one of its last good state.");
+      prm.declare_entry("Resume from", "", Patterns::Anything(),
+                        "A checkpoint directory (OUTPUT/checkpoints/step-NNNNNNNNN) or an output directory (its "
+                        "latest complete checkpoint is used) to continue from; empty: start from the initial "
+                        "conditions. The command-line option --resume DIR sets this.");
+    }
+    prm.leave_subsection();
   }
 
 
@@ -373,6 +391,14 @@ namespace veisph
     output.error_bound        = prm.get_double("Error bound");
     output.test_mode          = prm.get_bool("Test mode");
     prm.leave_subsection();
+    prm.enter_subsection("Checkpoint");
+    checkpoint.interval_steps   = prm.get_integer("Interval steps");
+    checkpoint.interval_minutes = prm.get_double("Interval minutes");
+    checkpoint.keep             = prm.get_integer("Keep");
+    checkpoint.at_end           = prm.get_bool("At end");
+    checkpoint.resume           = dealii::Utilities::trim(prm.get("Resume from"));
+    prm.leave_subsection();
+
     if (output.error_bound > 0 && output.reference_solution == "none")
       input_error(source, "Output", "Error bound", "needs a 'Reference solution' other than none");
     require_positive(output.interval, source, "Output", "Interval");

@@ -15,6 +15,7 @@
 #include <deal.II/particles/particle_handler.h>
 
 #include <veisph/particle_system.h>
+#include <veisph/run_failure.h>
 
 #include <algorithm>
 #include <cmath>
@@ -45,7 +46,7 @@ namespace veisph
     MPI_Comm                                  communicator;
     parallel::distributed::Triangulation<dim> triangulation;
     MappingCartesian<dim>                     mapping;
-    Particles::ParticleHandler<dim>           handler;
+    std::unique_ptr<Particles::ParticleHandler<dim>> handler;
     const Geometry *                          geometry = nullptr;
     PropertyLayout                            layout;
     double                                    spacing = 0;
@@ -145,11 +146,93 @@ namespace veisph
     if (!pairs.empty())
       impl->triangulation.add_periodicity(pairs);
 
-    impl->handler.initialize(impl->triangulation, impl->mapping, layout.n_properties);
-    impl->handler.signals.particle_lost.connect(
+    make_handler();
+  }
+
+
+
+  void
+  ParticleSystem::make_handler()
+  {
+    impl->handler = std::make_unique<Particles::ParticleHandler<dim>>();
+    impl->handler->initialize(impl->triangulation, impl->mapping, impl->layout.n_properties);
+    impl->handler->signals.particle_lost.connect(
       [this](const Particles::ParticleIterator<dim> &, const typename Triangulation<dim>::active_cell_iterator &) {
         ++impl->lost;
       });
+  }
+
+
+
+  void
+  ParticleSystem::save(const std::string &file_base) const
+  {
+    impl->handler->prepare_for_serialization();
+    impl->triangulation.save(file_base);
+  }
+
+
+
+  void
+  ParticleSystem::load(const std::string &file_base)
+  {
+    // deal.II loads into a triangulation that holds only the coarse mesh;
+    // the handler is rebuilt so that it attaches to the loaded cells
+    impl->handler.reset();
+    impl->triangulation.load(file_base);
+    make_handler();
+    impl->handler->deserialize();
+    impl->expected_global = impl->handler->n_global_particles();
+  }
+
+
+
+  void
+  ParticleSystem::take_snapshot(ParticleSnapshot &snapshot) const
+  {
+    const unsigned int n_props = impl->layout.n_properties;
+    const unsigned int n       = impl->handler->n_locally_owned_particles();
+    snapshot.cell.resize(n);
+    snapshot.id.resize(n);
+    snapshot.position.resize(n);
+    snapshot.properties.resize(std::size_t(n) * n_props);
+    unsigned int k = 0;
+    for (const auto &cell : impl->triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const auto &particle : impl->handler->particles_in_cell(cell))
+          {
+            snapshot.cell[k]     = cell->active_cell_index();
+            snapshot.id[k]       = particle.get_id();
+            snapshot.position[k] = particle.get_location();
+            const auto props     = particle.get_properties();
+            std::copy(props.begin(), props.end(), snapshot.properties.begin() + std::size_t(k) * n_props);
+            ++k;
+          }
+    AssertThrow(k == n, ExcInternalError());
+  }
+
+
+
+  void
+  ParticleSystem::restore_snapshot(const ParticleSnapshot &snapshot)
+  {
+    std::vector<typename Triangulation<dim>::active_cell_iterator> cells(impl->triangulation.n_active_cells());
+    for (const auto &cell : impl->triangulation.active_cell_iterators())
+      cells[cell->active_cell_index()] = cell;
+    const unsigned int n_props = impl->layout.n_properties;
+    impl->handler->clear_particles();
+    for (unsigned int k = 0; k < snapshot.id.size(); ++k)
+      {
+        const auto &cell = cells[snapshot.cell[k]];
+        AssertThrow(cell->is_locally_owned(), ExcMessage("restore_snapshot(): the snapshot's cell is not owned."));
+        const Point2 ref = impl->mapping.transform_real_to_unit_cell(cell, snapshot.position[k]);
+        impl->handler->insert_particle(
+          snapshot.position[k], ref, snapshot.id[k], cell,
+          ArrayView<const double>(snapshot.properties.data() + std::size_t(k) * n_props, n_props));
+      }
+    impl->handler->update_cached_numbers();
+    AssertThrow(impl->handler->n_global_particles() == impl->expected_global,
+                ExcMessage("restore_snapshot(): the snapshot does not hold every particle."));
   }
 
 
@@ -190,13 +273,13 @@ namespace veisph
                     continue;
                   initial(p, props.data());
                   const Point2 ref = impl->mapping.transform_real_to_unit_cell(cell, p);
-                  impl->handler.insert_particle(p, ref, i + static_cast<types::particle_index>(nx) * j, cell,
+                  impl->handler->insert_particle(p, ref, i + static_cast<types::particle_index>(nx) * j, cell,
                                                 ArrayView<const double>(props));
                 }
             }
         }
-    impl->handler.update_cached_numbers();
-    impl->expected_global = impl->handler.n_global_particles();
+    impl->handler->update_cached_numbers();
+    impl->expected_global = impl->handler->n_global_particles();
   }
 
 
@@ -204,7 +287,7 @@ namespace veisph
   unsigned int
   ParticleSystem::n_global_particles() const
   {
-    return impl->handler.n_global_particles();
+    return impl->handler->n_global_particles();
   }
 
 
@@ -212,7 +295,7 @@ namespace veisph
   unsigned int
   ParticleSystem::n_locally_owned_particles() const
   {
-    return impl->handler.n_locally_owned_particles();
+    return impl->handler->n_locally_owned_particles();
   }
 
 
@@ -221,13 +304,14 @@ namespace veisph
   ParticleSystem::sort()
   {
     const unsigned int lost_before = impl->lost;
-    impl->handler.sort_particles_into_subdomains_and_cells();
+    impl->handler->sort_particles_into_subdomains_and_cells();
     const unsigned int lost_now = Utilities::MPI::sum(impl->lost - lost_before, impl->communicator);
-    const unsigned int n        = impl->handler.n_global_particles();
-    AssertThrow(lost_now == 0 && n == impl->expected_global,
-                ExcMessage("Particles were lost while sorting into cells: " + std::to_string(lost_now) +
-                           " lost, " + std::to_string(n) + " of " + std::to_string(impl->expected_global) +
-                           " remain. A particle moved further than one background cell or left the mesh."));
+    const unsigned int n        = impl->handler->n_global_particles();
+    // lost_now and n are global: every rank decides alike
+    if (lost_now != 0 || n != impl->expected_global)
+      throw RunFailure("Particles were lost while sorting into cells: " + std::to_string(lost_now) + " lost, " +
+                       std::to_string(n) + " of " + std::to_string(impl->expected_global) +
+                       " remain. A particle moved further than one background cell or left the mesh.");
   }
 
 
@@ -243,7 +327,7 @@ namespace veisph
     impl->ghost_first.assign(n_cells, 0);
     impl->ghost_count.assign(n_cells, 0);
 
-    const unsigned int n_local = impl->handler.n_locally_owned_particles();
+    const unsigned int n_local = impl->handler->n_locally_owned_particles();
     unsigned int       offset  = 0;
     {
       const int ierr = MPI_Exscan(&n_local, &offset, 1, MPI_UNSIGNED, MPI_SUM, impl->communicator);
@@ -261,7 +345,7 @@ namespace veisph
       if (cell->is_locally_owned())
         {
           impl->owned_first[cell->active_cell_index()] = k;
-          for (const auto &particle : impl->handler.particles_in_cell(cell))
+          for (const auto &particle : impl->handler->particles_in_cell(cell))
             {
               particles.position[k] = particle.get_location();
               particles.id[k]       = particle.get_id();
@@ -358,7 +442,7 @@ namespace veisph
     unsigned int       k       = 0;
     for (const auto &cell : impl->triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
-        for (auto &particle : impl->handler.particles_in_cell(cell))
+        for (auto &particle : impl->handler->particles_in_cell(cell))
           {
             Point2 x = positions[k];
             impl->geometry->wrap(x);
@@ -394,7 +478,7 @@ namespace veisph
             }
         }
     Particles::DataOut<dim> out;
-    out.build_patches(impl->handler, names, interpretation);
+    out.build_patches(*impl->handler, names, interpretation);
 
     // solution-NNNNN.R.vtu per rank and solution-NNNNN.pvtu, each written
     // under a temporary name and renamed, so a file is complete or absent

@@ -9,6 +9,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <veisph/analytic.h>
+#include <veisph/checkpoint.h>
 #include <veisph/candidates.h>
 #include <veisph/conformation.h>
 #include <veisph/constitutive_model.h>
@@ -19,9 +20,12 @@
 #include <veisph/operators.h>
 #include <veisph/particle_system.h>
 #include <veisph/pressure_solver.h>
+#include <veisph/run_failure.h>
 #include <veisph/simulation.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -81,6 +85,17 @@ namespace veisph
     void reflect_escapees(std::vector<Point2> &x) const;
     void correct_wall_mirrors(const double t);
     void update_polymer_stress(const double dt);
+    void resume(const std::string &path);
+    void write_checkpoint();
+    /** Whether a checkpoint is due after this step (collective: rank 0's clock decides). */
+    bool checkpoint_due();
+    /** Order-independent 64-bit hash of ids, positions and properties of all particles. */
+    std::uint64_t state_hash() const;
+    /** Wall time of the run, including the time before a resume. */
+    double wall_time() const
+    {
+      return wall_offset + wall_clock.wall_time();
+    }
 
     MPI_Comm           communicator;
     unsigned int       rank;
@@ -120,6 +135,14 @@ namespace veisph
     double       next_output_time = 0;
     bool         output_written_this_step = false;
     Timer        wall_clock;
+    /** Step of the last particle output (none yet: the largest unsigned). */
+    unsigned int last_output_step = std::numeric_limits<unsigned int>::max();
+    bool         resumed          = false;
+    double       wall_offset      = 0;
+    double       last_checkpoint_wall = 0;
+    unsigned int last_checkpoint_step = std::numeric_limits<unsigned int>::max();
+    /** The particles at the start of the current step, to return to if it fails. */
+    ParticleSnapshot snapshot;
 
     RealParticles  real;
     CandidateSet   candidates;
@@ -280,6 +303,9 @@ namespace veisph
     particles = std::make_unique<ParticleSystem>(communicator, *geometry, dx, kernel.support_radius(),
                                                  prm.discretisation.cell_width_factor, layout, prm.source);
     const double clearance = 0.25 * dx;
+    if (!prm.checkpoint.resume.empty())
+      resume(prm.checkpoint.resume);
+    else
     particles->create_lattice(
       [&](const Point2 &x) { return geometry->in_fluid(x, clearance) && fluid_region->value(x) > 0; },
       [&](const Point2 &x, double *props) {
@@ -322,7 +348,7 @@ namespace veisph
     pcout << ")\n"
           << "  output in " << dir << std::endl;
 
-    if (rank == 0)
+    if (rank == 0 && !resumed)
       {
         statistics.open(dir + "/statistics.csv");
         statistics << "step,time,dt,particles,ppe_iterations,ppe_residual,kinetic_energy,max_speed,max_shift,"
@@ -340,6 +366,7 @@ namespace veisph
     particles->sort();
     particles->gather(real);
     wall_clock.restart();
+    last_checkpoint_wall = 0;
   }
 
 
@@ -364,10 +391,11 @@ namespace veisph
     umax = std::sqrt(Utilities::MPI::max(umax, communicator));
     fmax = std::sqrt(Utilities::MPI::max(fmax, communicator));
     const auto &t  = parameters.time;
-    AssertThrow(std::isfinite(umax) && umax <= t.maximum_speed,
-                ExcMessage("Velocity blow-up: max |u| = " + std::to_string(umax) + " exceeds 'Maximum speed' (" +
-                           std::to_string(t.maximum_speed) + ", subsection Time) at step " + std::to_string(step) +
-                           ", t = " + std::to_string(time) + ". The last good state is in the output written before."));
+    // umax is global: every rank decides alike
+    if (!(std::isfinite(umax) && umax <= t.maximum_speed))
+      throw RunFailure("Velocity blow-up: max |u| = " + std::to_string(umax) + " exceeds 'Maximum speed' (" +
+                       std::to_string(t.maximum_speed) + ", subsection Time) after step " + std::to_string(step) +
+                       ", t = " + std::to_string(time) + ".");
     double      dt = std::min(t.maximum_time_step, t.viscous_coefficient * h * h / viscosity);
     dt             = std::min(dt, t.cfl_coefficient * h / std::max(umax, 1e-10));
     if (fmax > 0)
@@ -513,7 +541,7 @@ namespace veisph
                 << " formulation) at step " << step + 1 << ", t = " << time + dt << ": first at particle id "
                 << bad_id << "; min eigenvalue " << min_eigenvalue << ", max tr A " << max_trace
                 << ". Reduce the time step or use 'Conformation formulation = log'.";
-        AssertThrow(false, ExcMessage(message.str()));
+        throw RunFailure(message.str());
       }
     particles->update_ghosts(stress_buffer, 4);
     stress_real.resize(n_real);
@@ -564,6 +592,236 @@ namespace veisph
       }
     for (unsigned int i = 0; i < n_local; ++i)
       polymer_force[i] *= polymer_coefficient;
+  }
+
+
+
+  void
+  Simulation::Implementation::resume(const std::string &path)
+  {
+    // rank 0 finds and reads the checkpoint and prepares the tables; every
+    // rank receives the verdict, so an error is raised on all ranks alike
+    const auto &       prm = parameters;
+    const std::string &dir = prm.output.directory;
+    std::string        chosen, text, error;
+    if (rank == 0)
+      {
+        try
+          {
+            chosen = checkpoint::resolve(path);
+            std::ifstream in(chosen + "/state.txt");
+            std::stringstream buffer;
+            buffer << in.rdbuf();
+            text = buffer.str();
+          }
+        catch (const std::exception &e)
+          {
+            error = e.what();
+          }
+      }
+    error = Utilities::MPI::broadcast(communicator, error, 0);
+    AssertThrow(error.empty(), ExcMessage(error));
+    chosen = Utilities::MPI::broadcast(communicator, chosen, 0);
+    text   = Utilities::MPI::broadcast(communicator, text, 0);
+    const checkpoint::State state = checkpoint::State::from_text(text, chosen + "/state.txt");
+
+    std::vector<std::pair<std::string, unsigned int>> fields;
+    for (const auto &f : layout.fields)
+      fields.emplace_back(f.name, f.n_components);
+    const auto describe = [](const std::vector<std::pair<std::string, unsigned int>> &list) {
+      std::string out;
+      for (const auto &f : list)
+        out += (out.empty() ? "" : ", ") + f.first + "(" + std::to_string(f.second) + ")";
+      return out;
+    };
+    AssertThrow(fields == state.fields,
+                ExcMessage("Cannot resume from " + chosen + ": it stores the particle fields " +
+                           describe(state.fields) + " but " + prm.source + " needs " + describe(fields) +
+                           " (a different model, formulation or option set); resume with the case that wrote it."));
+    AssertThrow(std::abs(state.particle_spacing - dx) <= 1e-12 * dx,
+                ExcMessage("Cannot resume from " + chosen + ": it was written with 'Particle spacing' " +
+                           std::to_string(state.particle_spacing) + ", but " + prm.source + " has " +
+                           std::to_string(dx) + " (subsection Discretisation)."));
+
+    particles->load(chosen + "/particles");
+    AssertThrow(particles->n_global_particles() == state.n_particles,
+                ExcMessage("Cannot resume from " + chosen + ": it holds " +
+                           std::to_string(particles->n_global_particles()) + " particles, its state says " +
+                           std::to_string(state.n_particles) + "."));
+
+    time                 = state.time;
+    step                 = state.step;
+    last_dt              = state.last_dt;
+    output_counter       = state.output_counter;
+    last_output_step     = state.last_output_step;
+    next_output_time     = state.next_output_time;
+    max_linf_error       = state.max_linf_error;
+    n_structure_rebuilds = state.n_structure_rebuilds;
+    wall_offset          = state.wall_seconds;
+    pvd_records          = state.pvd_records;
+    last_checkpoint_step = step;
+
+    // statistics.csv and errors.csv continue from the rows of the checkpoint:
+    // rows written after it (by the run that died) are cut off; when
+    // resuming into another output directory the rows are copied over
+    if (rank == 0)
+      {
+        try
+          {
+            const std::filesystem::path source_dir = std::filesystem::path(chosen).parent_path().parent_path();
+            const auto continue_table = [&](const std::string &name, const std::uintmax_t bytes) {
+              const std::filesystem::path target = std::filesystem::path(dir) / name;
+              const std::filesystem::path source = source_dir / name;
+              std::error_code             ec;
+              if (std::filesystem::exists(target) && std::filesystem::exists(source) &&
+                  std::filesystem::equivalent(target, source, ec))
+                {
+                  if (std::filesystem::file_size(target) < bytes)
+                    throw std::runtime_error(target.string() + " is shorter than when the checkpoint was written");
+                  std::filesystem::resize_file(target, bytes);
+                }
+              else
+                {
+                  std::ifstream in(source, std::ios::binary);
+                  std::string   rows(bytes, '\0');
+                  if (!in.read(rows.data(), bytes))
+                    throw std::runtime_error("cannot read the first " + std::to_string(bytes) + " bytes of " +
+                                             source.string());
+                  write_atomically(target.string(), rows);
+                }
+            };
+            continue_table("statistics.csv", state.statistics_bytes);
+            statistics.open(dir + "/statistics.csv", std::ios::app);
+            if (prm.output.reference_solution != "none")
+              {
+                if (state.errors_bytes > 0)
+                  {
+                    continue_table("errors.csv", state.errors_bytes);
+                    errors.open(dir + "/errors.csv", std::ios::app);
+                  }
+                else
+                  {
+                    errors.open(dir + "/errors.csv");
+                    errors << "time,velocity_l2_error,velocity_linf_error,kinetic_energy,kinetic_energy_exact\n";
+                  }
+              }
+          }
+        catch (const std::exception &e)
+          {
+            error = std::string("Cannot resume from ") + chosen + ": " + e.what();
+          }
+      }
+    error = Utilities::MPI::broadcast(communicator, error, 0);
+    AssertThrow(error.empty(), ExcMessage(error));
+    resumed = true;
+    pcout << "  resumed from " << (prm.output.test_mode ? std::filesystem::path(chosen).filename().string() : chosen)
+          << ": step " << step << ", t = " << time << std::endl;
+  }
+
+
+
+  bool
+  Simulation::Implementation::checkpoint_due()
+  {
+    const auto &c   = parameters.checkpoint;
+    bool        due = c.interval_steps > 0 && step % c.interval_steps == 0;
+    if (c.interval_minutes > 0)
+      {
+        int by_clock = (rank == 0 && wall_clock.wall_time() - last_checkpoint_wall >= 60 * c.interval_minutes) ? 1 : 0;
+        by_clock     = Utilities::MPI::broadcast(communicator, by_clock, 0);
+        due          = due || by_clock == 1;
+      }
+    return due;
+  }
+
+
+
+  void
+  Simulation::Implementation::write_checkpoint()
+  {
+    TimerOutput::Scope scope(*timer, "checkpoint");
+    const std::string &dir        = parameters.output.directory;
+    const std::string  final_name = checkpoint::directory_name(dir, step);
+    const std::string  tmp        = final_name + ".tmp";
+    if (rank == 0)
+      {
+        std::filesystem::remove_all(tmp);
+        std::filesystem::create_directories(tmp);
+      }
+    MPI_Barrier(communicator);
+    particles->save(tmp + "/particles");
+    MPI_Barrier(communicator);
+    if (rank == 0)
+      {
+        checkpoint::State state;
+        state.n_ranks              = Utilities::MPI::n_mpi_processes(communicator);
+        state.step                 = step;
+        state.time                 = time;
+        state.last_dt              = last_dt;
+        state.output_counter       = output_counter;
+        state.last_output_step     = last_output_step;
+        state.next_output_time     = next_output_time;
+        state.max_linf_error       = max_linf_error;
+        state.n_structure_rebuilds = n_structure_rebuilds;
+        state.wall_seconds         = wall_time();
+        statistics.flush();
+        state.statistics_bytes = std::filesystem::file_size(dir + "/statistics.csv");
+        if (errors.is_open())
+          {
+            errors.flush();
+            state.errors_bytes = std::filesystem::file_size(dir + "/errors.csv");
+          }
+        state.n_particles      = particles->n_global_particles();
+        state.particle_spacing = dx;
+        for (const auto &f : layout.fields)
+          state.fields.emplace_back(f.name, f.n_components);
+        state.pvd_records = pvd_records;
+        write_atomically(tmp + "/state.txt", state.to_text());
+        std::filesystem::copy_file(dir + "/used.prm", tmp + "/used.prm",
+                                   std::filesystem::copy_options::overwrite_existing);
+        // the rename is the commit point: a directory without .tmp is complete
+        std::filesystem::remove_all(final_name);
+        std::filesystem::rename(tmp, final_name);
+        checkpoint::prune(dir, parameters.checkpoint.keep);
+      }
+    MPI_Barrier(communicator);
+    last_checkpoint_step = step;
+    last_checkpoint_wall = wall_clock.wall_time();
+    if (!parameters.output.test_mode)
+      pcout << "checkpoint written: " << final_name << std::endl;
+  }
+
+
+
+  std::uint64_t
+  Simulation::Implementation::state_hash() const
+  {
+    const auto mix = [](std::uint64_t z) {
+      z += 0x9e3779b97f4a7c15ULL;
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+      return z ^ (z >> 31);
+    };
+    const auto bits = [](const double x) {
+      std::uint64_t b;
+      std::memcpy(&b, &x, sizeof(b));
+      return b;
+    };
+    const unsigned int np  = layout.n_properties;
+    std::uint64_t      sum = 0;
+    for (unsigned int i = 0; i < real.n_local; ++i)
+      {
+        std::uint64_t h = mix(real.id[i]);
+        h               = mix(h ^ bits(real.position[i][0]));
+        h               = mix(h ^ bits(real.position[i][1]));
+        for (unsigned int q = 0; q < np; ++q)
+          h = mix(h ^ bits(real.properties[std::size_t(i) * np + q]));
+        sum += h; // order-independent
+      }
+    std::uint64_t total = 0;
+    const int     ierr  = MPI_Allreduce(&sum, &total, 1, MPI_UINT64_T, MPI_SUM, communicator);
+    AssertThrowMPI(ierr);
+    return total;
   }
 
 
@@ -713,7 +971,10 @@ namespace veisph
         message << "pressure solve did not converge at step " << step + 1 << ", t = " << t_new << ": "
                 << last_solve.iterations << " iterations, relative residual " << last_solve.residual
                 << " > tolerance " << parameters.pressure_solver.tolerance;
-        AssertThrow(parameters.pressure_solver.on_failure == "warn", ExcMessage(message.str()));
+        // the residual is global: every rank decides alike
+        if (parameters.pressure_solver.on_failure != "warn")
+          throw RunFailure(message.str() + " (subsection Pressure solver: 'Tolerance', 'Maximum iterations', "
+                                           "'On non-convergence = warn' to continue)");
         pcout << "Warning: " << message.str() << std::endl;
       }
 
@@ -724,16 +985,19 @@ namespace veisph
       candidates.expand_pressure(pressure, p_cand);
       operators::gradient(neighbours, p_cand, grad_p);
       body_force->set_time(t_new);
+      unsigned int bad_id = std::numeric_limits<unsigned int>::max();
       for (unsigned int i = 0; i < n_local; ++i)
         {
           const Vector2 f = constant_force ? force_value :
                                              Vector2({body_force->value(real.position[i], 0),
                                                       body_force->value(real.position[i], 1)});
           const Vector2 u_new = u_star[i] + dt * (f - grad_p[i]);
-          AssertThrow(std::isfinite(u_new[0]) && std::isfinite(u_new[1]),
-                      ExcMessage("Non-finite velocity at particle " + std::to_string(real.id[i]) + " at step " +
-                                 std::to_string(step + 1) + ", t = " + std::to_string(t_new)));
+          if (!(std::isfinite(u_new[0]) && std::isfinite(u_new[1]) && std::isfinite(pressure[i])))
+            bad_id = std::min(bad_id, real.id[i]);
           real.position[i] = x_old[i] + 0.5 * dt * (u_old[i] + u_new) + delta_r[i];
+          // stored wrapped, as the particle handler holds it, so that a run
+          // resumed from a checkpoint continues from identical numbers
+          geometry->wrap(real.position[i]);
           double *props                = &real.properties[std::size_t(i) * np];
           props[velocity_offset]       = u_new[0];
           props[velocity_offset + 1]   = u_new[1];
@@ -744,6 +1008,10 @@ namespace veisph
               props[pressure_gradient_offset + 1] = grad_p[i][1];
             }
         }
+      bad_id = Utilities::MPI::min(bad_id, communicator);
+      if (bad_id != std::numeric_limits<unsigned int>::max())
+        throw RunFailure("Non-finite velocity or pressure at step " + std::to_string(step + 1) + ", t = " +
+                         std::to_string(t_new) + ", first at particle id " + std::to_string(bad_id) + ".");
       real.position.resize(n_local);
       real.properties.resize(std::size_t(n_local) * np);
       real.n_ghost = 0;
@@ -807,6 +1075,7 @@ namespace veisph
           }
       }
     ++output_counter;
+    last_output_step = step;
 
     if (prm.output.reference_solution != "none")
       {
@@ -882,28 +1151,62 @@ namespace veisph
     auto &      s   = *impl;
     const auto &prm = s.parameters;
     s.timer = std::make_unique<TimerOutput>(s.communicator, s.pcout, TimerOutput::never, TimerOutput::wall_times);
-    s.next_output_time = 0;
-    s.write_statistics_row(0);
-    s.write_output();
-    s.next_output_time = prm.output.interval;
+    if (!s.resumed)
+      {
+        s.next_output_time = 0;
+        s.write_statistics_row(0);
+        s.write_output();
+        s.next_output_time = prm.output.interval;
+      }
+    const bool checkpointing = prm.checkpoint.interval_steps > 0 || prm.checkpoint.interval_minutes > 0;
     while (s.time < prm.time.end_time * (1 - 1e-12) && (prm.time.maximum_steps == 0 || s.step < prm.time.maximum_steps))
       {
-        s.advance();
-        s.write_statistics_row(s.wall_clock.wall_time());
+        s.particles->take_snapshot(s.snapshot);
+        try
+          {
+            s.advance();
+          }
+        catch (const RunFailure &failure)
+          {
+            // collective: return to the state before this step, keep it, stop
+            s.particles->restore_snapshot(s.snapshot);
+            s.particles->gather(s.real);
+            std::ostringstream where;
+            where << "\nThe run stopped at its last good state, step " << s.step << ", t = " << s.time << ":";
+            if (s.last_output_step != s.step)
+              {
+                s.write_output();
+                where << " written as output " << s.output_counter - 1 << " ("
+                      << (prm.output.write_particles ? s.pvd_records.back().second : std::string("no particle files"))
+                      << ")";
+              }
+            else
+              where << " its output was already written";
+            s.write_checkpoint();
+            where << ", and as checkpoint " << checkpoint::directory_name(prm.output.directory, s.step)
+                  << " (resume with --resume after changing the case).";
+            throw RunFailure(failure.what() + where.str());
+          }
+        s.write_statistics_row(s.wall_time());
         if (s.time >= s.next_output_time * (1 - 1e-12))
           {
             s.write_output();
             while (s.next_output_time <= s.time * (1 + 1e-12))
               s.next_output_time += prm.output.interval;
           }
+        if (checkpointing && s.checkpoint_due())
+          s.write_checkpoint();
       }
+    if (checkpointing && prm.checkpoint.at_end && s.last_checkpoint_step != s.step)
+      s.write_checkpoint();
+    const std::uint64_t hash = s.state_hash();
     if (prm.output.test_mode)
       s.pcout << "finished: " << s.step << " steps to t = " << s.time << std::endl;
     else
       {
-        s.pcout << "finished: " << s.step << " steps to t = " << s.time << " in " << s.wall_clock.wall_time()
-                << " s wall time; pressure matrix structure rebuilt in " << s.n_structure_rebuilds << " steps"
-                << std::endl;
+        s.pcout << "finished: " << s.step << " steps to t = " << s.time << " in " << s.wall_time()
+                << " s wall time; pressure matrix structure rebuilt in " << s.n_structure_rebuilds << " steps; "
+                << "state hash " << std::hex << hash << std::dec << std::endl;
         s.timer->print_summary();
       }
     if (prm.output.error_bound > 0)
@@ -911,8 +1214,8 @@ namespace veisph
         std::ostringstream line;
         line << std::scientific << std::setprecision(1) << "max velocity Linf error " << s.max_linf_error
              << (s.max_linf_error <= prm.output.error_bound ? " <= " : " > ") << "bound " << prm.output.error_bound;
-        AssertThrow(s.max_linf_error <= prm.output.error_bound,
-                    ExcMessage("Verification failed: " + line.str() + " (subsection Output, entry 'Error bound')"));
+        if (s.max_linf_error > prm.output.error_bound) // global: every rank decides alike
+          throw RunFailure("Verification failed: " + line.str() + " (subsection Output, entry 'Error bound')");
         s.pcout << "error check passed: " << line.str() << std::endl;
       }
     const auto wall  = s.timer->get_summary_data(TimerOutput::total_wall_time);
@@ -935,7 +1238,8 @@ namespace veisph
                 << "ranks," << Utilities::MPI::n_mpi_processes(s.communicator) << '\n'
                 << "steps," << s.step << '\n'
                 << "particles," << s.particles->n_global_particles() << '\n'
-                << "wall_seconds," << s.wall_clock.wall_time() << '\n'
+                << "wall_seconds," << s.wall_time() << '\n'
+                << "state_hash," << std::hex << hash << std::dec << '\n'
                 << "peak_rss_bytes_sum_over_ranks," << peak_rss_sum << '\n'
                 << "peak_rss_bytes_max_rank," << peak_rss_max << '\n';
         write_atomically(prm.output.directory + "/run_summary.csv", summary.str());

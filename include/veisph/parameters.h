@@ -119,6 +119,20 @@ namespace veisph
       bool         test_mode          = false;
     } output;
 
+    struct Checkpoint
+    {
+      /** Steps between checkpoints (0: none by step count). */
+      unsigned int interval_steps = 0;
+      /** Wall-clock minutes between checkpoints (0: none by wall time). */
+      double       interval_minutes = 0;
+      /** How many checkpoints to keep (the oldest is removed). */
+      unsigned int keep = 2;
+      /** Write a checkpoint when the run ends (normally or by a failure). */
+      bool         at_end = true;
+      /** Checkpoint directory (or output directory) to resume from; empty: start afresh. */
+      std::string  resume;
+    } checkpoint;
+
     /** Name of the input (file name or "<default case>") for messages. */
     std::string source = "<input>";
 

@@ -63,6 +63,18 @@ namespace veisph
   };
 
   /**
+   * A copy of the locally owned particles as the ParticleHandler holds them
+   * (cell, id, position, properties), to return to after a failed step.
+   */
+  struct ParticleSnapshot
+  {
+    std::vector<unsigned int> cell;
+    std::vector<unsigned int> id;
+    std::vector<Point2>       position;
+    std::vector<double>       properties;
+  };
+
+  /**
    * Owner of the particles: the background p::d::Triangulation (with p4est
    * periodicity on periodic box sides), the Particles::ParticleHandler (MPI
    * ownership, migration, output) and the halo exchange of ghost particles
@@ -128,6 +140,34 @@ namespace veisph
     std::string
     write_output(const std::string &directory, const unsigned int counter) const;
 
+    /**
+     * Write the mesh and the particles (positions, ids, properties) to
+     * @p file_base and its companion files (deal.II's
+     * Triangulation::save(); collective).
+     */
+    void
+    save(const std::string &file_base) const;
+
+    /**
+     * Replace the particles by those saved with save() at @p file_base
+     * (collective; the number of ranks may differ from the saving run). Call
+     * sort() and gather() afterwards.
+     */
+    void
+    load(const std::string &file_base);
+
+    /** Copy the owned particles as they are now into @p snapshot. */
+    void
+    take_snapshot(ParticleSnapshot &snapshot) const;
+
+    /**
+     * Put the particles back to @p snapshot (taken on this rank, on the
+     * same mesh partition; particles that moved to other ranks since are
+     * returned by those ranks' snapshots). Call gather() afterwards.
+     */
+    void
+    restore_snapshot(const ParticleSnapshot &snapshot);
+
     /** Particles lost (deal.II particle_lost signal) since construction. */
     unsigned int
     n_lost_particles() const;
@@ -140,6 +180,10 @@ namespace veisph
     get_communicator() const;
 
   private:
+    /** Create the ParticleHandler on the current mesh and count lost particles. */
+    void
+    make_handler();
+
     struct Implementation;
     std::unique_ptr<Implementation> impl;
   };
