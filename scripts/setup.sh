@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages="libdeal.ii-dev openmpi-bin numdiff ccache ninja-build cmake g++ python3-numpy python3-matplotlib python3-vtk9"
+packages="libdeal.ii-dev openmpi-bin numdiff ccache ninja-build cmake g++ python3-numpy python3-matplotlib python3-vtk9 python3-h5py"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

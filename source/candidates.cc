@@ -154,4 +154,24 @@ namespace veisph
     for (unsigned int c = 0; c < size(); ++c)
       values[c] = real_values[source[c]];
   }
+  void
+  CandidateSet::expand_tensor_reflected(const std::vector<Matrix2> &real_values, std::vector<Matrix2> &values) const
+  {
+    values.resize(size());
+    for (unsigned int c = 0; c < size(); ++c)
+      {
+        const Matrix2 &T = real_values[source[c]];
+        if (base_kind[c] == CandidateKind::wall_mirror || base_kind[c] == CandidateKind::circle_mirror)
+          {
+            const Vector2 &n = normal[c];
+            Matrix2        R = identity_matrix();
+            for (unsigned int a = 0; a < dim; ++a)
+              for (unsigned int b = 0; b < dim; ++b)
+                R[a][b] -= 2 * n[a] * n[b];
+            values[c] = R * T * R;
+          }
+        else
+          values[c] = T;
+      }
+  }
 } // namespace veisph

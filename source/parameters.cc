@@ -161,6 +161,10 @@ namespace veisph
                         "momentum equation (the reference code has it disabled). It corrects the velocity for the "
                         "shifting displacement: Taylor-Green KE-rate error +1.79% instead of +2.29% at dx = 1/50, "
                         "plane Couette late-time error 6e-7 instead of 6e-5 (doc/benchmarks.md).");
+      prm.declare_entry("ALE conformation correction", "true", Patterns::Bool(),
+                        "Include the shifting correction u_s . grad Psi of the conformation equation (of grad A "
+                        "with the plain formulation): the conformation is carried to the shifted position (the "
+                        "reference code has it disabled). Measured in doc/benchmarks.md.");
     }
     prm.leave_subsection();
 
@@ -220,7 +224,13 @@ namespace veisph
     {
       prm.declare_entry("Directory", "veisph-run", Patterns::DirectoryName(), "Where the run writes its files.");
       prm.declare_entry("Interval", "0.1", Patterns::Double(0), "Simulated time between outputs.");
-      prm.declare_entry("Write particles", "true", Patterns::Bool(), "Write solution-NNNNN.pvtu files.");
+      prm.declare_entry("Write particles", "true", Patterns::Bool(),
+                        "Write the particles at every output time (see 'Particle format').");
+      prm.declare_entry("Particle format", "vtu", Patterns::Selection("vtu|hdf5"),
+                        "vtu: solution-NNNNN.pvtu with one .vtu per rank, listed in solution.pvd. hdf5: one "
+                        "solution-NNNNN.h5 per output time written with parallel HDF5, listed in solution.xdmf "
+                        "(open that in ParaView); tensor fields are written as scalar components "
+                        "(conformation_xx, _xy, _yx, _yy).");
       prm.declare_entry("Progress interval", "100", Patterns::Integer(1), "Steps between progress lines.");
       prm.declare_entry("Reference solution", "none",
                         Patterns::Selection("none|taylor green|poiseuille|plane couette|waters king"),
@@ -309,6 +319,7 @@ namespace veisph
     physics.mirror_stress     = prm.get("Mirror stress");
     physics.body_force        = prm.get("Body force");
     physics.ale_correction    = prm.get_bool("ALE velocity correction");
+    physics.ale_conformation_correction = prm.get_bool("ALE conformation correction");
     prm.leave_subsection();
     require_positive(physics.prandtl_number, source, "Physics", "Prandtl number");
     require_positive(physics.rayleigh_number, source, "Physics", "Rayleigh number");
@@ -386,6 +397,7 @@ namespace veisph
     output.directory          = prm.get("Directory");
     output.interval           = prm.get_double("Interval");
     output.write_particles    = prm.get_bool("Write particles");
+    output.particle_format    = prm.get("Particle format");
     output.progress_interval  = prm.get_integer("Progress interval");
     output.reference_solution = prm.get("Reference solution");
     output.error_bound        = prm.get_double("Error bound");

@@ -161,6 +161,8 @@ namespace veisph
     std::vector<Vector2> polymer_force;
     std::vector<double>  stress_buffer, stress_gradient_buffer, component_values;
     std::vector<Vector2> component_gradient;
+    std::vector<Matrix2> field_real, field_cand;
+    std::vector<SymmetricMatrix2> field_shift;
     bool                 extrapolate_stress = false;
     unsigned int         stress_gradient_offset = 0;
     std::vector<double>  div_u, pressure, p_cand, ghost_buffer, pressure_weights;
@@ -497,6 +499,38 @@ namespace veisph
     const bool         log_form = phys.formulation == "log";
     stress_buffer.resize(std::size_t(n_real) * 4);
     stress_gradient_buffer.resize(std::size_t(n_real) * 8);
+    // ALE shifting correction: the field (Psi = log A, or A itself) carried
+    // to the shifted position, f(x + dr) = f + grad f . dr, with grad f of
+    // the step's start values over real particles, ghosts and mirror images
+    const bool ale = phys.ale_conformation_correction && parameters.shifting.enable;
+    if (ale)
+      {
+        field_real.resize(n_real);
+        for (unsigned int i = 0; i < n_real; ++i)
+          {
+            const double *   a = &real.properties[std::size_t(i) * np + conformation_offset];
+            SymmetricMatrix2 A;
+            A[0][0]  = a[0];
+            A[0][1]  = a[1];
+            A[1][1]  = a[3];
+            const SymmetricMatrix2 f = log_form ? conformation::log(A) : A;
+            for (unsigned int r = 0; r < dim; ++r)
+              for (unsigned int c = 0; c < dim; ++c)
+                field_real[i][r][c] = f[r][c];
+          }
+        candidates.expand_tensor_reflected(field_real, field_cand);
+        field_shift.assign(n_local, SymmetricMatrix2());
+        component_values.resize(candidates.size());
+        for (unsigned int q = 0; q < 3; ++q) // xx, xy, yy
+          {
+            const unsigned int r = q == 2 ? 1 : 0, c = q == 0 ? 0 : 1;
+            for (unsigned int k = 0; k < candidates.size(); ++k)
+              component_values[k] = field_cand[k][r][c];
+            operators::gradient(neighbours, component_values, component_gradient);
+            for (unsigned int i = 0; i < n_local; ++i)
+              field_shift[i][r][c] = component_gradient[i] * delta_r[i];
+          }
+      }
     double       trace_max = 0, eig_min = std::numeric_limits<double>::max();
     unsigned int bad_id = std::numeric_limits<unsigned int>::max();
     for (unsigned int i = 0; i < n_local; ++i)
@@ -509,11 +543,17 @@ namespace veisph
         if (log_form)
           {
             SymmetricMatrix2 Psi = conformation::log(A);
+            if (ale)
+              Psi += field_shift[i];
             conformation::advance_log_conformation(Psi, grad_u[i], model, Wi, dt);
             A = conformation::exp(Psi);
           }
         else
-          conformation::advance_conformation(A, grad_u[i], model, Wi, dt);
+          {
+            if (ale)
+              A += field_shift[i];
+            conformation::advance_conformation(A, grad_u[i], model, Wi, dt);
+          }
         const double tr   = trace(A);
         const double lmin = conformation::min_eigenvalue(A);
         if (!(std::isfinite(tr) && std::isfinite(lmin) && lmin > 0 && tr < 1e12))
@@ -1063,7 +1103,13 @@ namespace veisph
   {
     TimerOutput::Scope scope(*timer, "output");
     const auto &       prm = parameters;
-    if (prm.output.write_particles)
+    if (prm.output.write_particles && prm.output.particle_format == "hdf5")
+      {
+        pvd_records.emplace_back(time, particles->write_hdf5(prm.output.directory, output_counter));
+        if (rank == 0)
+          particles->write_xdmf(prm.output.directory + "/solution.xdmf", pvd_records);
+      }
+    else if (prm.output.write_particles)
       {
         const std::string pvtu = particles->write_output(prm.output.directory, output_counter);
         pvd_records.emplace_back(time, pvtu);

@@ -93,6 +93,17 @@ namespace veisph
     void
     expand_stress(const std::vector<Matrix2> &real_values, std::vector<Matrix2> &values) const;
 
+    /**
+     * Expand a per-real-particle tensor field to all candidates as the
+     * physical mirror image of the tensor: a wall or circle mirror gets
+     * R T R with the reflection R = I - 2 n n^T (T_nn and T_tt even, T_nt
+     * odd across the wall); periodic images and corner mirrors (a point
+     * reflection, R = -I) copy it. Used for the conformation (or its
+     * logarithm), whose image must stay symmetric positive definite.
+     */
+    void
+    expand_tensor_reflected(const std::vector<Matrix2> &real_values, std::vector<Matrix2> &values) const;
+
     /** Expand a scalar that is simply copied (periodic, even reflection). */
     void
     expand_even(const std::vector<double> &real_values, std::vector<double> &values) const;

@@ -65,6 +65,7 @@ namespace veisph
       std::string mirror_stress     = "extrapolate";
       std::string body_force        = "0; 0";
       bool        ale_correction    = true;
+      bool        ale_conformation_correction = true;
 
       /** Re = sqrt(Ra/Pr). */
       double
@@ -113,6 +114,7 @@ namespace veisph
       std::string  directory          = "veisph-run";
       double       interval           = 0.1;
       bool         write_particles    = true;
+      std::string  particle_format    = "vtu";
       unsigned int progress_interval  = 100;
       std::string  reference_solution = "none";
       double       error_bound        = 0;

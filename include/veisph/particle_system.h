@@ -168,6 +168,21 @@ namespace veisph
     void
     restore_snapshot(const ParticleSnapshot &snapshot);
 
+    /**
+     * Write solution-NNNNN.h5 with parallel HDF5 (one file for all ranks;
+     * ranks without particles take no part) and return its name. Vector
+     * fields are written as vectors, all others as scalar components.
+     */
+    std::string
+    write_hdf5(const std::string &directory, const unsigned int counter) const;
+
+    /**
+     * Write the XDMF index @p file of the HDF5 outputs @p records (time,
+     * .h5 name), each holding all current particles. Call on one rank.
+     */
+    void
+    write_xdmf(const std::string &file, const std::vector<std::pair<double, std::string>> &records) const;
+
     /** Particles lost (deal.II particle_lost signal) since construction. */
     unsigned int
     n_lost_particles() const;

@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
+# Checks the HDF5/XDMF particle output ('Output/Particle format = hdf5') of
+# 2-rank runs: solution.xdmf lists one solution-NNNNN.h5 per output time with
+# its time; every data set it names exists in that file with the stated
+# shape; the tensor A keeps all four components (deal.II 9.4 would drop A_yy
+# of a tensor field); ids are each particle once; the largest |u| in each file
+# equals max_speed of statistics.csv at that time (to 1e-6: deal.II keeps
+# output data in single precision). The second run leaves one
+# rank without particles (deal.II 9.4's parallel HDF5 writer fails there).
+import csv, os, subprocess, sys, tempfile
+import xml.etree.ElementTree as ET
+import h5py
+import numpy as np
+
+binary, case = sys.argv[1], sys.argv[2]
+work = tempfile.mkdtemp(prefix="veisph-hdf5-")
+env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def run(name, *settings):
+    out = os.path.join(work, name)
+    args = ["mpirun", "--oversubscribe", "-np", "2", binary, case, "--set", "Output/Directory=" + out,
+            "--set", "Output/Particle format=hdf5"]
+    for s in settings:
+        args += ["--set", s]
+    subprocess.run(args, check=True, env=env, stdout=subprocess.DEVNULL)
+    return out
+
+
+def check(out, expected_outputs):
+    rows = list(csv.DictReader(open(os.path.join(out, "statistics.csv"))))
+    speed_at = {float(r["time"]): float(r["max_speed"]) for r in rows}
+    n = int(rows[-1]["particles"])
+    grids = ET.parse(os.path.join(out, "solution.xdmf")).getroot().findall(".//Grid[@GridType='Uniform']")
+    assert len(grids) == expected_outputs, (len(grids), expected_outputs)
+    for grid in grids:
+        t = float(grid.find("Time").get("Value"))
+        items = grid.findall(".//DataItem")
+        files = {item.text.strip().split(":")[0] for item in items}
+        assert len(files) == 1, files
+        h5 = h5py.File(os.path.join(out, files.pop()), "r")
+        for item in items:
+            dataset = item.text.strip().split(":/")[1]
+            shape = tuple(int(d) for d in item.get("Dimensions").split())
+            assert dataset in h5 and h5[dataset].shape == shape, (dataset, shape)
+        names = set(h5.keys())
+        assert h5["nodes"].shape == (n, 2), h5["nodes"].shape
+        assert sorted(h5["id"][:, 0].astype(int)) == sorted(set(h5["id"][:, 0].astype(int))), "duplicate ids"
+        u = h5["velocity"][:]
+        assert np.all(np.isfinite(u)) and np.all(u[:, 2] == 0)
+        umax = np.sqrt((u[:, :2] ** 2).sum(axis=1)).max()
+        t_row = min(speed_at, key=lambda s: abs(s - t))
+        assert abs(t_row - t) < 1e-9 and abs(umax - speed_at[t_row]) <= 1e-6 * max(1.0, umax), (t, umax, speed_at[t_row])
+        tensor = sorted(x for x in names if x.startswith("conformation"))
+        if tensor:
+            assert tensor == ["conformation_xx", "conformation_xy", "conformation_yx", "conformation_yy"], tensor
+            assert np.all(h5["conformation_yy"][:] > 0) and np.array_equal(h5["conformation_xy"][:], h5["conformation_yx"][:])
+        print("t = %.3f: %d particles, data sets %s, max |u| %.6f" % (t, n, ", ".join(sorted(names)), umax))
+
+
+check(run("full", "Time/End time=0.1"), 3)
+# fluid only in the lower 30% of the channel: the upper rank owns no particle
+check(run("empty_rank", "Time/Maximum steps=4", "Initial conditions/Fluid region=0.3 - y", "Output/Interval=0.0005"), 3)
+print("hdf5 output check passed")
