@@ -161,10 +161,12 @@ namespace veisph
                         "momentum equation (the reference code has it disabled). It corrects the velocity for the "
                         "shifting displacement: Taylor-Green KE-rate error +1.79% instead of +2.29% at dx = 1/50, "
                         "plane Couette late-time error 6e-7 instead of 6e-5 (doc/benchmarks.md).");
-      prm.declare_entry("ALE conformation correction", "true", Patterns::Bool(),
+      prm.declare_entry("ALE conformation correction", "false", Patterns::Bool(),
                         "Include the shifting correction u_s . grad Psi of the conformation equation (of grad A "
                         "with the plain formulation): the conformation is carried to the shifted position (the "
-                        "reference code has it disabled). Measured in doc/benchmarks.md.");
+                        "reference code has it disabled). Off by default: in the Oldroyd-B start-up it changed the "
+                        "mean velocity error by +0.5% (dx = 1/30) and +1.8% (1/40), i.e. not measurably better "
+                        "(doc/benchmarks.md).");
     }
     prm.leave_subsection();
 

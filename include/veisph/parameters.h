@@ -65,7 +65,7 @@ namespace veisph
       std::string mirror_stress     = "extrapolate";
       std::string body_force        = "0; 0";
       bool        ale_correction    = true;
-      bool        ale_conformation_correction = true;
+      bool        ale_conformation_correction = false;
 
       /** Re = sqrt(Ra/Pr). */
       double
