@@ -3,6 +3,7 @@
 #   restart      SIGKILL mid-run, resume, bit-identical to an uninterrupted run
 #   other_ranks  a checkpoint resumed on a different number of ranks agrees to the solver tolerance
 #   failure      a failing run stops cleanly with a final output and a checkpoint of its last good state
+#   repeat       the same case twice on the same ranks: identical (determinism)
 #   bad_resume   resuming from a missing or mismatching checkpoint is rejected before the run
 SET(_driver ${CMAKE_CURRENT_SOURCE_DIR}/check_checkpoint.sh)
 SET(_oldroyd ${CMAKE_CURRENT_SOURCE_DIR}/../poiseuille_oldroyd_b.prm)
@@ -12,6 +13,7 @@ FOREACH(_n 1 2)
   ADD_TEST(NAME checkpoint/restart_newtonian.mpirun=${_n} COMMAND bash ${_driver} restart $<TARGET_FILE:veisph> ${_n} ${_newtonian})
   ADD_TEST(NAME checkpoint/other_ranks.mpirun=${_n} COMMAND bash ${_driver} other_ranks $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
   ADD_TEST(NAME checkpoint/failure.mpirun=${_n} COMMAND bash ${_driver} failure $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
+  ADD_TEST(NAME checkpoint/repeat.mpirun=${_n} COMMAND bash ${_driver} repeat $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
   ADD_TEST(NAME checkpoint/bad_resume.mpirun=${_n} COMMAND bash ${_driver} bad_resume $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
 ENDFOREACH()
 SET_TESTS_PROPERTIES(
@@ -20,4 +22,5 @@ SET_TESTS_PROPERTIES(
   checkpoint/other_ranks.mpirun=1 checkpoint/other_ranks.mpirun=2
   checkpoint/failure.mpirun=1 checkpoint/failure.mpirun=2
   checkpoint/bad_resume.mpirun=1 checkpoint/bad_resume.mpirun=2
+  checkpoint/repeat.mpirun=1 checkpoint/repeat.mpirun=2
   PROPERTIES LABELS "checkpoint" TIMEOUT 600)

@@ -22,6 +22,8 @@
 #                the run must leave a checkpoint of its last good state and
 #                a final output at that time; resuming from that checkpoint
 #                with the default solver settings must then run on.
+#   repeat       the same case run twice on the same ranks gives the same
+#                state hash and statistics (determinism).
 #   bad_resume   resuming from a missing directory, or with a case whose
 #                particle spacing or fields differ, is rejected before the
 #                run (exit code 1) with a message naming the problem.
@@ -140,6 +142,14 @@ failure)
   run "$nranks" --set 'Output/Directory=failed' --set "Time/Maximum steps=$((last + 20))" --resume failed >resumed.log 2>&1
   check "resuming the last good state with the default solver settings runs on" $?
   check "statistics continue without gap" $([ "$(tail -1 failed/statistics.csv | cut -d, -f1)" = "$((last + 20))" ] && [ "$(wc -l <failed/statistics.csv)" -eq $((last + 22)) ]; echo $?)
+  ;;
+repeat)
+  run "$nranks" --set 'Output/Directory=first' --set 'Time/Maximum steps=100' >first.log 2>&1
+  check "first run" $?
+  run "$nranks" --set 'Output/Directory=second' --set 'Time/Maximum steps=100' >second.log 2>&1
+  check "second run" $?
+  check "identical state hash run after run" $([ -n "$(hash_of first)" ] && [ "$(hash_of first)" = "$(hash_of second)" ]; echo $?)
+  check "identical statistics apart from wall time" $(diff -q <(stats_without_wall first) <(stats_without_wall second) >/dev/null; echo $?)
   ;;
 bad_resume)
   run "$nranks" --set 'Output/Directory=first' --set 'Checkpoint/Interval steps=5' --set 'Time/Maximum steps=5' >first.log 2>&1
