@@ -11,7 +11,7 @@
 #   EXPECTFILE holds one line: a fixed substring the error output must contain.
 #
 # Runs "mpirun --allow-run-as-root --oversubscribe -np NRANKS BINARY ARGS" under
-# "timeout 60" in a fresh temporary working directory (a .prm case is copied
+# "timeout 60" (or $VEISPH_TEST_TIMEOUT seconds) in a fresh temporary working directory (a .prm case is copied
 # there and given by its file name) and succeeds only if
 #   (a) the exit code is non-zero,
 #   (b) the run did not time out (a hang is a failure),
@@ -66,7 +66,7 @@ case "$case_arg" in
     ;;
 esac
 
-command=(timeout -k 10 60 mpirun --allow-run-as-root --oversubscribe -np "$nranks" "$binary" "${args[@]}")
+command=(timeout -k 10 "${VEISPH_TEST_TIMEOUT:-60}" mpirun --allow-run-as-root --oversubscribe -np "$nranks" "$binary" "${args[@]}")
 echo "running in $workdir:"
 echo "  ${command[*]}"
 echo "expecting a non-zero exit code and the output to contain:"

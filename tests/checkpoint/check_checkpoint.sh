@@ -23,7 +23,8 @@
 #                a final output at that time; resuming from that checkpoint
 #                with the default solver settings must then run on.
 #   repeat       the same case run twice on the same ranks gives the same
-#                state hash and statistics (determinism).
+#                state hash and statistics (determinism); wall-clock
+#                checkpoints ('Interval minutes') with 'Keep' pruning.
 #   bad_resume   resuming from a missing directory, or with a case whose
 #                particle spacing or fields differ, is rejected before the
 #                run (exit code 1) with a message naming the problem.
@@ -150,6 +151,9 @@ repeat)
   check "second run" $?
   check "identical state hash run after run" $([ -n "$(hash_of first)" ] && [ "$(hash_of first)" = "$(hash_of second)" ]; echo $?)
   check "identical statistics apart from wall time" $(diff -q <(stats_without_wall first) <(stats_without_wall second) >/dev/null; echo $?)
+  run "$nranks" --set 'Output/Directory=clock' --set 'Time/Maximum steps=10' --set 'Checkpoint/Interval minutes=1e-9' \
+    --set 'Checkpoint/Keep=2' >clock.log 2>&1
+  check "wall-clock checkpoints every step, the newest 2 kept" $([ "$(ls clock/checkpoints | tr '\n' ' ')" = "step-000000009 step-000000010 " ]; echo $?)
   ;;
 bad_resume)
   run "$nranks" --set 'Output/Directory=first' --set 'Checkpoint/Interval steps=5' --set 'Time/Maximum steps=5' >first.log 2>&1

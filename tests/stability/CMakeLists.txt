@@ -6,5 +6,7 @@ FOREACH(_ranks 1 2)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../bad_input/check_rejected.sh $<TARGET_FILE:veisph> ${_ranks}
             ${CMAKE_CURRENT_SOURCE_DIR}/plain_conformation_fails.prm
             ${CMAKE_CURRENT_SOURCE_DIR}/plain_conformation_fails.expect)
-  SET_TESTS_PROPERTIES(stability/plain_conformation_fails.mpirun=${_ranks} PROPERTIES LABELS "stability" TIMEOUT 300)
+  # about 8 s on an idle machine; the run's own time limit is generous for loaded machines
+  SET_TESTS_PROPERTIES(stability/plain_conformation_fails.mpirun=${_ranks} PROPERTIES LABELS "stability" TIMEOUT 600
+                       ENVIRONMENT "VEISPH_TEST_TIMEOUT=500")
 ENDFOREACH()
