@@ -580,7 +580,9 @@ namespace veisph
         message << "the conformation tensor lost positive definiteness or blew up (" << phys.formulation
                 << " formulation) at step " << step + 1 << ", t = " << time + dt << ": first at particle id "
                 << bad_id << "; min eigenvalue " << min_eigenvalue << ", max tr A " << max_trace
-                << ". Reduce the time step or use 'Conformation formulation = log'.";
+                << (log_form ? ". Reduce the time step (subsection Time: 'Elastic coefficient', 'CFL coefficient') "
+                               "or add solvent-like stabilisation ('EVSS alpha')." :
+                               ". Reduce the time step or use 'Conformation formulation = log'.");
         throw RunFailure(message.str());
       }
     particles->update_ghosts(stress_buffer, 4);
