@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: LGPL-2.1-or-later
 # SPDX-FileCopyrightText: Copyright (c) 2026 The veisph authors
-"""Resolution studies of the Newtonian verification cases.
+"""Resolution studies of the verification cases (Newtonian and Oldroyd-B).
 
 * Taylor-Green vortex (prm/taylor_green.prm, Re = 100), dx = 1/25 ... 1/200, to
   t = 1 with output every 0.01: velocity L2 error at t = 1 and the kinetic-energy
@@ -9,6 +9,10 @@
 * Start-up Poiseuille flow (prm/poiseuille_newtonian.prm), dx = 1/15 ... 1/60,
   to t = 1: max over output times of the Linf error and the errors at
   t = 0.1, 0.2, 0.5, 1.
+* Start-up Oldroyd-B Poiseuille flow (prm/poiseuille.prm, Waters & King;
+  beta = 0.1, Re = 1, Wi = 1), dx = 1/20 ... 1/60, to t = 2 with output every
+  0.05: the relative L2 error averaged over the 40 outputs (the issue's
+  measure), its maximum, and the overshoot peak of the maximum speed.
 
 For each run it records cost (wall time, particles, steps, time per
 particle-step, mean PPE iterations), the observed orders between successive
@@ -17,6 +21,7 @@ resolutions, and writes
 * benchmarks/results/newtonian_convergence.csv (rows of cases not re-run are
   kept),
 * benchmarks/results/tg_accuracy_cost.png, poiseuille_accuracy_cost.png,
+  oldroyd_b_accuracy_cost.png,
 * a Markdown table on stdout for doc/benchmarks.md.
 
 Examples (from the repository root)::
@@ -26,7 +31,9 @@ Examples (from the repository root)::
         --laplacian morris,consistent --ranks 2 --cases tg
     /usr/bin/python3 benchmarks/newtonian_convergence.py --no-run  # re-analyse
 
---quick drops the finest resolution of each case (Taylor-Green stops at 1/100).
+--quick drops the finest resolution of each case (Taylor-Green stops at 1/100,
+Oldroyd-B at 1/40). The Oldroyd-B case runs only when asked for
+(--cases oldroyd_b).
 """
 
 import argparse
@@ -89,7 +96,30 @@ CASES = {
                       "l2_error_t0.1": 3.8e-3, "l2_error_t0.5": 8.5e-3,
                       "l2_error_t1": 9.4e-3},
     },
+    "oldroyd_b": {
+        "title": "Oldroyd-B Poiseuille start-up (Waters & King), Wi = 1, t <= 2",
+        "prm": "prm/poiseuille.prm",
+        "nx": (20, 30, 40, 60),
+        "end_time": 2.0,
+        "interval": 0.05,
+        "chart": "oldroyd_b_accuracy_cost.png",
+        "plotted": (("mean_l2_error", "mean rel. L2 error (40 outputs)", "-"),
+                    ("peak_error", "|overshoot peak error|", "--")),
+        "table": (("mean_l2_error", "mean rel. L2"),
+                  ("max_l2_error", "max rel. L2"),
+                  ("peak_speed", "peak"),
+                  ("peak_time", "at t"),
+                  ("peak_error", "peak error")),
+        # Fortran reference (../shared/benchmarks.md): dx = 1/30, 932
+        # particles, 5327 steps, 8.1-8.9 us per particle-step (8.5 taken).
+        "reference": {"nx": 30, "particles": 932, "steps": 5327,
+                      "wall_seconds": 8.5e-6 * 932 * 5327,
+                      "mean_l2_error": 1.24e-2},
+    },
 }
+
+#: Analytic first maximum of the centre-line speed (Waters & King, Wi = 1).
+OLDROYD_B_PEAK = 2.8454
 
 
 def cost_metrics(result):
@@ -148,20 +178,45 @@ def poiseuille_metrics(errors):
     return metrics
 
 
+def oldroyd_b_metrics(errors, statistics):
+    """Mean and max relative L2 error over t > 0, and the overshoot peak."""
+    after = errors["time"] > 1e-12
+    l2 = errors["velocity_l2_error"][after]
+    early = statistics["time"] <= 1.0
+    peak = int(np.argmax(statistics["max_speed"][early]))
+    speed = float(statistics["max_speed"][early][peak])
+    return {"mean_l2_error": float(np.mean(l2)), "max_l2_error": float(np.max(l2)),
+            "peak_speed": speed, "peak_time": float(statistics["time"][early][peak]),
+            "peak_error": speed / OLDROYD_B_PEAK - 1.0}
+
+
+def case_metrics(case, result):
+    """The metrics of one run of case."""
+    if case == "tg":
+        return taylor_green_metrics(result["errors"])
+    if case == "oldroyd_b":
+        return oldroyd_b_metrics(result["errors"], result["statistics"])
+    return poiseuille_metrics(result["errors"])
+
+
 def study(case, laplacians, args):
     """Run (or re-read) every resolution of case; return one dict per run."""
     spec = CASES[case]
     resolutions = spec["nx"][:-1] if args.quick else spec["nx"]
     rows, failures = [], 0
     for laplacian in laplacians:
-        label = laplacian or "default"
+        label = (laplacian or "default") + (f"+{args.label}" if args.label else "")
         for nx in resolutions:
             outdir = Path(args.workdir) / f"{case}_{label}_nx{nx}"
             sets = {"Discretisation/Particle spacing": 1.0 / nx,
-                    "Time/End time": END_TIME,
-                    "Output/Interval": OUTPUT_INTERVAL}
+                    "Time/End time": spec.get("end_time", END_TIME),
+                    "Output/Interval": spec.get("interval", OUTPUT_INTERVAL),
+                    "Output/Write particles": False}
             if laplacian:
                 sets["Discretisation/Laplacian"] = laplacian
+            for setting in args.set:
+                entry, _, value = setting.partition("=")
+                sets[entry.strip()] = value.strip()
             try:
                 if args.no_run:
                     result = run_case.load(outdir)
@@ -172,8 +227,7 @@ def study(case, laplacians, args):
                                           ranks=args.ranks, binary=args.binary)
                 if result["errors"] is None:
                     raise RuntimeError(f"{outdir}: no errors.csv")
-                metrics = (taylor_green_metrics if case == "tg"
-                           else poiseuille_metrics)(result["errors"])
+                metrics = case_metrics(case, result)
                 row = {"case": case, "laplacian": label, "nx": nx, "dx": 1.0 / nx,
                        "ranks": args.ranks, **cost_metrics(result), **metrics}
             except (RuntimeError, OSError, KeyError, IndexError, ValueError) as error:
@@ -217,12 +271,27 @@ def write_csv(rows, path):
             writer.writerow([_cell(row.get(name)) for name in columns])
 
 
-def kept_rows(path, cases):
-    """Rows of an existing results CSV whose case is not being re-run."""
+def kept_rows(path, series):
+    """Rows of an existing results CSV whose (case, series label) is not being re-run."""
     if not Path(path).exists():
         return []
     with open(path, newline="") as stream:
-        return [row for row in csv.DictReader(stream) if row["case"] not in cases]
+        return [row for row in csv.DictReader(stream)
+                if (row["case"], row["laplacian"]) not in series]
+
+
+def _numeric(row):
+    """A CSV row with numbers parsed (NaN for blanks); text cells stay text."""
+    parsed = {}
+    for name, value in row.items():
+        try:
+            parsed[name] = float(value) if value != "" else math.nan
+        except ValueError:
+            parsed[name] = value
+    for name in ("nx", "particles", "steps", "ranks"):
+        if isinstance(parsed.get(name), float) and not math.isnan(parsed[name]):
+            parsed[name] = int(parsed[name])
+    return parsed
 
 
 def _cell(value, digits=6):
@@ -314,13 +383,18 @@ def main():
                         help="comma-separated Discretisation/Laplacian values "
                              "to compare (default: the case file's)")
     parser.add_argument("--cases", default="tg,poiseuille",
-                        help="comma-separated subset of tg,poiseuille")
+                        help="comma-separated subset of tg,poiseuille,oldroyd_b")
     parser.add_argument("--workdir", default=str(run_case.REPO_ROOT / "benchmarks"
                                                  / "runs"),
                         help="parent directory of the run output directories")
     parser.add_argument("--results", default=str(run_case.REPO_ROOT / "benchmarks"
                                                  / "results"),
                         help="directory for the CSV and PNG results")
+    parser.add_argument("--set", action="append", default=[], metavar="ENTRY=VALUE",
+                        help="extra parameter for every run, e.g. 'Time/CFL coefficient=0.1' "
+                             "(repeatable; use with --label)")
+    parser.add_argument("--label", default="",
+                        help="suffix of the series name for runs with --set")
     parser.add_argument("--no-run", action="store_true",
                         help="re-analyse existing run directories in --workdir")
     args = parser.parse_args()
@@ -340,10 +414,15 @@ def main():
         failures += failed
         all_rows += rows
         if rows:
-            chart(case, rows, results / CASES[case]["chart"])
             print(markdown_table(case, rows) + "\n")
-    write_csv(kept_rows(results / "newtonian_convergence.csv", cases) + all_rows,
-              results / "newtonian_convergence.csv")
+    series = {(row["case"], row["laplacian"]) for row in all_rows}
+    kept = [_numeric(row) for row in kept_rows(results / "newtonian_convergence.csv", series)]
+    # charts show every series of a case: the ones run now and the kept ones
+    for case in cases:
+        rows = [row for row in kept + all_rows if row["case"] == case]
+        if rows:
+            chart(case, rows, results / CASES[case]["chart"])
+    write_csv(kept + all_rows, results / "newtonian_convergence.csv")
     if failures:
         print(f"{failures} run(s) failed", file=sys.stderr)
     return 1 if failures else 0
