@@ -203,6 +203,8 @@ def study(case, laplacians, args):
     """Run (or re-read) every resolution of case; return one dict per run."""
     spec = CASES[case]
     resolutions = spec["nx"][:-1] if args.quick else spec["nx"]
+    if args.nx:
+        resolutions = tuple(int(n) for n in args.nx.split(","))
     rows, failures = [], 0
     for laplacian in laplacians:
         label = (laplacian or "default") + (f"+{args.label}" if args.label else "")
@@ -393,6 +395,8 @@ def main():
     parser.add_argument("--set", action="append", default=[], metavar="ENTRY=VALUE",
                         help="extra parameter for every run, e.g. 'Time/CFL coefficient=0.1' "
                              "(repeatable; use with --label)")
+    parser.add_argument("--nx", default="",
+                        help="comma-separated 1/dx values instead of the case's list")
     parser.add_argument("--label", default="",
                         help="suffix of the series name for runs with --set")
     parser.add_argument("--no-run", action="store_true",
