@@ -14,6 +14,10 @@
 
 #include <veisph/pressure_solver.h>
 
+#include <Epetra_CrsMatrix.h>
+#include <Epetra_Import.h>
+#include <Epetra_Vector.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -21,11 +25,102 @@ namespace veisph
 {
   using namespace dealii;
 
+  namespace
+  {
+    /**
+     * y = A x for a TrilinosWrappers::SparseMatrix with optimised Epetra
+     * storage, computed from Epetra's own CRS arrays. Each row is summed in
+     * Epetra's storage order starting from zero, as Epetra's kernel
+     * (epetra_dcrsmv) does, so the result is bitwise identical to
+     * Epetra_CrsMatrix::Multiply(); four rows are summed at a time so that
+     * the four sums form independent dependency chains (Epetra's single
+     * running sum is latency bound). Off-rank columns are imported into a
+     * column-map vector first, as Epetra does.
+     */
+    class InterleavedRowOperator
+    {
+    public:
+      /** Take the CRS arrays (and the importer) of @p matrix; call after every structure change. */
+      void
+      reinit(const TrilinosWrappers::SparseMatrix &matrix)
+      {
+        epetra = &matrix.trilinos_matrix();
+        AssertThrow(epetra->StorageOptimized(), ExcMessage("PPE matrix storage is not optimised."));
+        epetra->ExtractCrsDataPointers(row_pointer, column, value);
+        n_rows = epetra->NumMyRows();
+        if (epetra->Importer() != nullptr)
+          column_vector = std::make_unique<Epetra_Vector>(epetra->ColMap());
+        else
+          column_vector.reset();
+      }
+
+      void
+      vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const
+      {
+        const double *x = src.begin();
+        if (column_vector)
+          {
+            const int ierr = column_vector->Import(*src.trilinos_vector()(0), *epetra->Importer(), Insert);
+            AssertThrow(ierr == 0, ExcTrilinosError(ierr));
+            x = column_vector->Values();
+          }
+        double *           y = dst.begin();
+        const int *        p = row_pointer;
+        const int *        c = column;
+        const double *     v = value;
+        int                i = 0;
+        for (; i + 4 <= n_rows; i += 4)
+          {
+            const int b0 = p[i], b1 = p[i + 1], b2 = p[i + 2], b3 = p[i + 3], e3 = p[i + 4];
+            const int n  = std::min(std::min(b1 - b0, b2 - b1), std::min(b3 - b2, e3 - b3));
+            double    s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+            for (int k = 0; k < n; ++k)
+              {
+                s0 += v[b0 + k] * x[c[b0 + k]];
+                s1 += v[b1 + k] * x[c[b1 + k]];
+                s2 += v[b2 + k] * x[c[b2 + k]];
+                s3 += v[b3 + k] * x[c[b3 + k]];
+              }
+            for (int k = b0 + n; k < b1; ++k)
+              s0 += v[k] * x[c[k]];
+            for (int k = b1 + n; k < b2; ++k)
+              s1 += v[k] * x[c[k]];
+            for (int k = b2 + n; k < b3; ++k)
+              s2 += v[k] * x[c[k]];
+            for (int k = b3 + n; k < e3; ++k)
+              s3 += v[k] * x[c[k]];
+            y[i]     = s0;
+            y[i + 1] = s1;
+            y[i + 2] = s2;
+            y[i + 3] = s3;
+          }
+        for (; i < n_rows; ++i)
+          {
+            double s = 0;
+            for (int k = p[i]; k < p[i + 1]; ++k)
+              s += v[k] * x[c[k]];
+            y[i] = s;
+          }
+      }
+
+    private:
+      const Epetra_CrsMatrix *       epetra      = nullptr;
+      int *                          row_pointer = nullptr;
+      int *                          column      = nullptr;
+      double *                       value       = nullptr;
+      int                            n_rows      = 0;
+      std::unique_ptr<Epetra_Vector> column_vector;
+    };
+  } // namespace
+
+
+
   struct PressureSolver::Implementation
   {
     MPI_Comm                         communicator;
     Parameters::PressureSolver       parameters;
     TrilinosWrappers::SparseMatrix   matrix;
+    InterleavedRowOperator           matrix_operator;
     TrilinosWrappers::MPI::Vector    solution, rhs, residual;
     TrilinosWrappers::PreconditionJacobi jacobi;
     TrilinosWrappers::PreconditionAMG    amg;
@@ -33,12 +128,27 @@ namespace veisph
     bool                                 amg_stale = true;
     /** Iterations of the first solve after the last AMG build. */
     unsigned int                         amg_fresh_iterations = 0;
-    std::vector<std::pair<types::global_dof_index, double>> row_entries;
-    std::vector<types::global_dof_index> flat_columns, previous_columns;
-    std::vector<double>                  flat_values, rhs_values;
-    std::vector<std::size_t>             row_start, previous_row_start;
+    /** Whether a matrix exists for the current row partition. */
+    bool                                 have_structure = false;
     unsigned int                         previous_offset = 0, previous_n_global = 0;
     unsigned int                         n_structure_rebuilds = 0;
+
+    // Assembly scratch, kept between steps. Each row is a list of distinct
+    // source real particles (the particle itself first) with merged values.
+    /** Slot of a real particle in the row being assembled (-1: none). */
+    std::vector<int>          slot_of_real;
+    /** Source real particle and value of every merged entry, rows one after another. */
+    std::vector<unsigned int> entry_source;
+    std::vector<double>       entry_value;
+    std::vector<std::size_t>  entry_start;
+    std::vector<double>       rhs_values;
+    /** Epetra local column of every real particle in the current matrix (-1: none). */
+    std::vector<int>          column_of_real;
+    /** Position in the current Epetra row of a local column (-1: not in the row). */
+    std::vector<int>          position_of_column;
+    /** Position in Epetra's value array of every merged entry. */
+    std::vector<int>          entry_position;
+    std::vector<types::global_dof_index> sorted_columns;
   };
 
 
@@ -79,57 +189,56 @@ namespace veisph
 
     {
       TimerOutput::Scope scope(timer, "pressure assembly");
-      // rows merged into flat (column, value) arrays: neighbours that share a
-      // source particle (mirrors, periodic images) add into one column
-      auto &cols = impl->flat_columns;
-      auto &vals = impl->flat_values;
-      auto &row_start = impl->row_start;
-      cols.clear();
-      vals.clear();
-      row_start.assign(n_local + 1, 0);
-      impl->rhs_values.resize(n_local);
+      Implementation &   d      = *impl;
+      const unsigned int n_real = rows.size();
+
+      // Rows as lists of distinct source particles with merged values:
+      // neighbours that share a source particle (mirrors, periodic images)
+      // add into one entry. A per-real-particle slot marker replaces a sort.
+      d.slot_of_real.resize(n_real, -1);
+      d.entry_source.clear();
+      d.entry_value.clear();
+      d.entry_start.assign(n_local + 1, 0);
+      d.rhs_values.resize(n_local);
       for (unsigned int i = 0; i < n_local; ++i)
         {
-          auto &entries = impl->row_entries;
-          double rhs_i   = b[i];
-          double diag    = 0;
-          entries.clear();
+          const std::size_t base  = d.entry_source.size();
+          double            rhs_i = b[i];
+          double            diag  = 0;
+          d.slot_of_real[i]       = 0;
+          d.entry_source.push_back(i);
+          d.entry_value.push_back(0);
           for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
             {
               const unsigned int c = nl.neighbour[k];
+              const unsigned int s = candidates.source[c];
               const double       L = weights[k];
               diag -= L;
-              entries.emplace_back(rows[candidates.source[c]], L);
+              int &slot = d.slot_of_real[s];
+              if (slot < 0)
+                {
+                  slot = d.entry_source.size() - base;
+                  d.entry_source.push_back(s);
+                  d.entry_value.push_back(L);
+                }
+              else
+                d.entry_value[base + slot] += L;
               rhs_i -= L * candidates.pressure_offset[c];
             }
-          entries.emplace_back(rows[i], diag);
-          std::sort(entries.begin(), entries.end(),
-                    [](const auto &a, const auto &c) { return a.first < c.first; });
-          unsigned int m = 0;
-          for (unsigned int e = 0; e < entries.size(); ++e)
-            if (m > 0 && entries[m - 1].first == entries[e].first)
-              entries[m - 1].second += entries[e].second;
-            else
-              entries[m++] = entries[e];
-          entries.resize(m);
+          // the diagonal: -sum L plus the particle's own mirrors and images
+          d.entry_value[base] += diag;
+          for (std::size_t e = base; e < d.entry_source.size(); ++e)
+            d.slot_of_real[d.entry_source[e]] = -1;
           if (ids[i] == pinned_id)
             {
-              double d = 0;
-              for (const auto &e : entries)
-                if (e.first == rows[i])
-                  d = e.second;
-              if (d == 0)
-                d = 1;
-              entries.assign(1, {rows[i], d});
+              if (d.entry_value[base] == 0)
+                d.entry_value[base] = 1;
+              d.entry_source.resize(base + 1);
+              d.entry_value.resize(base + 1);
               rhs_i = 0;
             }
-          impl->rhs_values[i] = rhs_i;
-          for (const auto &e : entries)
-            {
-              cols.push_back(e.first);
-              vals.push_back(e.second);
-            }
-          row_start[i + 1] = cols.size();
+          d.rhs_values[i]      = rhs_i;
+          d.entry_start[i + 1] = d.entry_source.size();
         }
 
       // Without a Dirichlet part the system is singular with the constants as
@@ -141,48 +250,110 @@ namespace veisph
           double sum = 0;
           for (unsigned int i = 0; i < n_local; ++i)
             if (ids[i] != pinned_id)
-              sum += impl->rhs_values[i];
-          const double mean = Utilities::MPI::sum(sum, impl->communicator) / std::max(1u, n_global - 1);
+              sum += d.rhs_values[i];
+          const double mean = Utilities::MPI::sum(sum, d.communicator) / std::max(1u, n_global - 1);
           for (unsigned int i = 0; i < n_local; ++i)
             if (ids[i] != pinned_id)
-              impl->rhs_values[i] -= mean;
+              d.rhs_values[i] -= mean;
         }
 
-      // rebuild the Trilinos structure only when some row's columns changed
-      int changed = (cols != impl->previous_columns || row_start != impl->previous_row_start ||
-                     offset != impl->previous_offset || n_global != impl->previous_n_global) ? 1 : 0;
-      changed     = Utilities::MPI::max(changed, impl->communicator);
+      // Find every merged entry in the existing Epetra matrix. The structure
+      // is kept when each entry is there; with Jacobi it may also hold stale
+      // columns (set to zero: a stored zero changes neither the products,
+      // which Epetra and the operator above sum in storage order, nor the
+      // diagonal). AMG gets the exact structure (its aggregation sees the
+      // graph).
+      const bool superset_allowed = d.parameters.preconditioner != "amg";
+      const auto locate_entries   = [&]() -> bool {
+        const Epetra_CrsMatrix &A = d.matrix.trilinos_matrix();
+        int *                   ptr;
+        int *                   ind;
+        double *                val;
+        A.ExtractCrsDataPointers(ptr, ind, val);
+        const Epetra_Map &col_map = A.ColMap();
+        d.column_of_real.resize(n_real);
+        for (unsigned int c = 0; c < n_real; ++c)
+          d.column_of_real[c] = col_map.LID(static_cast<int>(rows[c]));
+        d.position_of_column.assign(col_map.NumMyElements(), -1);
+        d.entry_position.resize(d.entry_source.size());
+        bool found = true;
+        for (unsigned int i = 0; i < n_local && found; ++i)
+          {
+            const int r = rows[i] - offset;
+            for (int e = ptr[r]; e < ptr[r + 1]; ++e)
+              d.position_of_column[ind[e]] = e;
+            const std::size_t n_entries = d.entry_start[i + 1] - d.entry_start[i];
+            if (n_entries > static_cast<std::size_t>(ptr[r + 1] - ptr[r]) ||
+                (!superset_allowed && n_entries != static_cast<std::size_t>(ptr[r + 1] - ptr[r])))
+              found = false;
+            for (std::size_t e = d.entry_start[i]; e < d.entry_start[i + 1] && found; ++e)
+              {
+                const int col = d.column_of_real[d.entry_source[e]];
+                const int pos = col < 0 ? -1 : d.position_of_column[col];
+                if (pos < 0)
+                  found = false;
+                d.entry_position[e] = pos;
+              }
+            for (int e = ptr[r]; e < ptr[r + 1]; ++e)
+              d.position_of_column[ind[e]] = -1;
+          }
+        return found;
+      };
+
+      int changed = (!d.have_structure || offset != d.previous_offset || n_global != d.previous_n_global) ? 1 : 0;
+      if (!changed)
+        changed = locate_entries() ? 0 : 1;
+      changed = Utilities::MPI::max(changed, d.communicator);
       if (changed)
         {
           IndexSet owned(n_global);
           owned.add_range(offset, offset + n_local);
           owned.compress();
-          TrilinosWrappers::SparsityPattern sparsity(owned, impl->communicator);
+          TrilinosWrappers::SparsityPattern sparsity(owned, d.communicator);
           for (unsigned int i = 0; i < n_local; ++i)
-            sparsity.add_entries(rows[i], cols.begin() + row_start[i], cols.begin() + row_start[i + 1], true);
+            {
+              d.sorted_columns.clear();
+              for (std::size_t e = d.entry_start[i]; e < d.entry_start[i + 1]; ++e)
+                d.sorted_columns.push_back(rows[d.entry_source[e]]);
+              std::sort(d.sorted_columns.begin(), d.sorted_columns.end());
+              sparsity.add_entries(rows[i], d.sorted_columns.begin(), d.sorted_columns.end(), true);
+            }
           sparsity.compress();
-          impl->matrix.reinit(sparsity);
-          impl->rhs.reinit(owned, impl->communicator);
-          impl->solution.reinit(owned, impl->communicator);
-          impl->residual.reinit(owned, impl->communicator);
-          impl->previous_columns   = cols;
-          impl->previous_row_start = row_start;
-          impl->previous_offset    = offset;
-          impl->previous_n_global  = n_global;
-          ++impl->n_structure_rebuilds;
+          d.matrix.reinit(sparsity);
+          d.matrix_operator.reinit(d.matrix);
+          d.rhs.reinit(owned, d.communicator);
+          d.solution.reinit(owned, d.communicator);
+          d.residual.reinit(owned, d.communicator);
+          d.have_structure    = true;
+          d.previous_offset   = offset;
+          d.previous_n_global = n_global;
+          ++d.n_structure_rebuilds;
           result.structure_rebuilt = true;
-          impl->amg_stale = true; // the hierarchy refers to the replaced matrix
+          d.amg_stale              = true; // the hierarchy refers to the replaced matrix
+          const bool found         = locate_entries();
+          AssertThrow(found, ExcInternalError());
         }
-      for (unsigned int i = 0; i < n_local; ++i)
-        {
-          impl->matrix.set(rows[i], row_start[i + 1] - row_start[i], cols.data() + row_start[i],
-                           vals.data() + row_start[i], false);
-          impl->rhs[rows[i]]      = impl->rhs_values[i];
-          impl->solution[rows[i]] = pressure[i];
-        }
-      impl->matrix.compress(VectorOperation::insert);
-      impl->rhs.compress(VectorOperation::insert);
-      impl->solution.compress(VectorOperation::insert);
+      else
+        d.matrix_operator.reinit(d.matrix);
+
+      // write the values straight into Epetra's storage, and the vectors
+      // through their local arrays
+      {
+        int *    ptr;
+        int *    ind;
+        double * val;
+        d.matrix.trilinos_matrix().ExtractCrsDataPointers(ptr, ind, val);
+        std::fill(val, val + ptr[n_local], 0.0);
+        for (std::size_t e = 0; e < d.entry_source.size(); ++e)
+          val[d.entry_position[e]] = d.entry_value[e];
+        double *rhs_local      = d.rhs.begin();
+        double *solution_local = d.solution.begin();
+        for (unsigned int i = 0; i < n_local; ++i)
+          {
+            rhs_local[rows[i] - offset]      = d.rhs_values[i];
+            solution_local[rows[i] - offset] = pressure[i];
+          }
+      }
     }
 
     {
@@ -220,7 +391,7 @@ namespace veisph
                       impl->amg.initialize(impl->matrix, data);
                       impl->amg_stale = false;
                     }
-                  bicgstab.solve(impl->matrix, impl->solution, impl->rhs, impl->amg);
+                  bicgstab.solve(impl->matrix_operator, impl->solution, impl->rhs, impl->amg);
                   if (rebuild)
                     impl->amg_fresh_iterations = control.last_step();
                   else if (control.last_step() > std::max(2 * impl->amg_fresh_iterations, impl->amg_fresh_iterations + 10))
@@ -229,7 +400,7 @@ namespace veisph
               else
                 {
                   impl->jacobi.initialize(impl->matrix);
-                  bicgstab.solve(impl->matrix, impl->solution, impl->rhs, impl->jacobi);
+                  bicgstab.solve(impl->matrix_operator, impl->solution, impl->rhs, impl->jacobi);
                 }
             }
           catch (const SolverControl::NoConvergence &)
@@ -238,14 +409,15 @@ namespace veisph
               impl->amg_stale  = true;
             }
           result.iterations = control.last_step();
-          impl->matrix.vmult(impl->residual, impl->solution);
+          impl->matrix_operator.vmult(impl->residual, impl->solution);
           impl->residual -= impl->rhs;
           result.residual = impl->residual.l2_norm() / b_norm;
           if (result.residual > impl->parameters.tolerance * 1.01)
             result.converged = false;
         }
+      const double *solution_local = impl->solution.begin();
       for (unsigned int i = 0; i < n_local; ++i)
-        pressure[i] = impl->solution[rows[i]];
+        pressure[i] = solution_local[rows[i] - offset];
     }
     return result;
   }
