@@ -37,8 +37,8 @@ namespace veisph
     double
     derivative(const double r) const;
 
-    /** Both W(r) and dW/dr in one evaluation. */
-    void
+    /** Both W(r) and dW/dr in one evaluation (inline: it runs once per pair). */
+    inline void
     value_and_derivative(const double r, double &w, double &dw) const;
 
     /** Radius beyond which W vanishes. */
@@ -70,6 +70,55 @@ namespace veisph
     double support;
     double normalisation;
   };
+
+
+
+  inline void
+  Kernel::value_and_derivative(const double r, double &w, double &dw) const
+  {
+    const double q = r * inv_h;
+    const double c = normalisation * inv_h;
+    w = dw = 0;
+    switch (type)
+      {
+        case Type::quintic:
+          {
+            // W = a^5 - 6 b^5 + 15 e^5 with a = 3-q, b = 2-q, e = 1-q, each
+            // term present only where its base is positive
+            const double a = 3.0 - q, b = 2.0 - q, e = 1.0 - q;
+            if (a > 0)
+              {
+                const double a2 = a * a, a4 = a2 * a2;
+                w += a4 * a;
+                dw -= 5.0 * a4;
+              }
+            if (b > 0)
+              {
+                const double b2 = b * b, b4 = b2 * b2;
+                w -= 6.0 * b4 * b;
+                dw += 30.0 * b4;
+              }
+            if (e > 0)
+              {
+                const double e2 = e * e, e4 = e2 * e2;
+                w += 15.0 * e4 * e;
+                dw -= 75.0 * e4;
+              }
+            break;
+          }
+        case Type::wendland_c2:
+          if (q < 2.0)
+            {
+              // W = s^4 (2q + 1), s = 1 - q/2; dW/dq = -5 q s^3
+              const double s3 = (1.0 - 0.5 * q) * (1.0 - 0.5 * q) * (1.0 - 0.5 * q);
+              w  = s3 * (1.0 - 0.5 * q) * (2.0 * q + 1.0);
+              dw = -5.0 * q * s3;
+            }
+          break;
+      }
+    w *= normalisation;
+    dw *= c;
+  }
 } // namespace veisph
 
 #endif
