@@ -104,7 +104,7 @@ namespace veisph
             }
         start[i + 1] = neighbour.size();
       }
-    Gc.resize(neighbour.size());
+    B.resize(n_local);
     L.resize(neighbour.size());
   }
 } // namespace veisph

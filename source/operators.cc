@@ -108,8 +108,7 @@ namespace veisph
             }
           else
             B = identity_matrix();
-          for (std::size_t k = b; k < e; ++k)
-            nl.Gc[k] = B * nl.G[k];
+          nl.B[i] = B;
 
           bool use_morris = (laplacian == LaplacianType::morris);
           if (!use_morris)
@@ -176,9 +175,10 @@ namespace veisph
       grad.resize(n);
       for (unsigned int i = 0; i < n; ++i)
         {
-          Vector2 g;
+          const Matrix2 &B = nl.B[i];
+          Vector2        g;
           for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
-            g += (phi[nl.neighbour[k]] - phi[i]) * nl.Gc[k];
+            g += (phi[nl.neighbour[k]] - phi[i]) * (B * nl.G[k]);
           grad[i] = g;
         }
     }
@@ -192,9 +192,10 @@ namespace veisph
       div.resize(n);
       for (unsigned int i = 0; i < n; ++i)
         {
-          double s = 0;
+          const Matrix2 &B = nl.B[i];
+          double         s = 0;
           for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
-            s += (u[nl.neighbour[k]] - u[i]) * nl.Gc[k];
+            s += (u[nl.neighbour[k]] - u[i]) * (B * nl.G[k]);
           div[i] = s;
         }
     }
@@ -208,13 +209,15 @@ namespace veisph
       grad.resize(n);
       for (unsigned int i = 0; i < n; ++i)
         {
-          Matrix2 g;
+          const Matrix2 &B = nl.B[i];
+          Matrix2        g;
           for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
             {
               const Vector2 du = u[nl.neighbour[k]] - u[i];
+              const Vector2 gc = B * nl.G[k];
               for (unsigned int a = 0; a < dim; ++a)
                 for (unsigned int c = 0; c < dim; ++c)
-                  g[a][c] += du[a] * nl.Gc[k][c];
+                  g[a][c] += du[a] * gc[c];
             }
           grad[i] = g;
         }
@@ -229,9 +232,10 @@ namespace veisph
       div.resize(n);
       for (unsigned int i = 0; i < n; ++i)
         {
-          Vector2 s;
+          const Matrix2 &B = nl.B[i];
+          Vector2        s;
           for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
-            s += (tau[nl.neighbour[k]] - tau[i]) * nl.Gc[k];
+            s += (tau[nl.neighbour[k]] - tau[i]) * (B * nl.G[k]);
           div[i] = s;
         }
     }

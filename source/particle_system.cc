@@ -60,6 +60,8 @@ namespace veisph
     /** First ghost slot (index into RealParticles) and count of each ghost cell. */
     std::vector<unsigned int> ghost_first, ghost_count;
     unsigned int              n_local = 0;
+    /** Ghost count and halo traffic (mutable: update_ghosts() is const). */
+    mutable ParticleSystem::GhostStatistics ghost_statistics;
   };
 
 
@@ -290,6 +292,7 @@ namespace veisph
     // ghosts: one record per particle (id, row, x, y, properties), per ghost cell
     const unsigned int record = 4 + n_props;
     particles.n_ghost         = 0;
+    impl->ghost_statistics    = GhostStatistics();
     GridTools::exchange_cell_data_to_ghosts<std::vector<double>, parallel::distributed::Triangulation<dim>>(
       tria,
       [&](const typename parallel::distributed::Triangulation<dim>::active_cell_iterator &cell)
@@ -306,6 +309,7 @@ namespace veisph
             data.insert(data.end(), particles.properties.begin() + std::size_t(q) * n_props,
                         particles.properties.begin() + std::size_t(q + 1) * n_props);
           }
+        impl->ghost_statistics.gather_bytes_sent += data.size() * sizeof(double);
         return data;
       },
       [&](const typename parallel::distributed::Triangulation<dim>::active_cell_iterator &cell,
@@ -324,6 +328,7 @@ namespace veisph
           }
         particles.n_ghost += n;
       });
+    impl->ghost_statistics.n_ghost = particles.n_ghost;
   }
 
 
@@ -336,6 +341,7 @@ namespace veisph
       [&](const typename parallel::distributed::Triangulation<dim>::active_cell_iterator &cell)
         -> std_cxx17::optional<std::vector<double>> {
         const unsigned int c = cell->active_cell_index();
+        impl->ghost_statistics.update_bytes_sent += std::size_t(impl->owned_count[c]) * n_components * sizeof(double);
         return std::vector<double>(values.begin() + std::size_t(impl->owned_first[c]) * n_components,
                                    values.begin() +
                                      std::size_t(impl->owned_first[c] + impl->owned_count[c]) * n_components);
@@ -425,6 +431,14 @@ namespace veisph
         std::filesystem::rename(directory + "/" + pvtu + ".tmp", directory + "/" + pvtu);
       }
     return pvtu;
+  }
+
+
+
+  ParticleSystem::GhostStatistics
+  ParticleSystem::ghost_statistics() const
+  {
+    return impl->ghost_statistics;
   }
 
 

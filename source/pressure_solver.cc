@@ -306,6 +306,10 @@ namespace veisph
       changed = Utilities::MPI::max(changed, d.communicator);
       if (changed)
         {
+          // release the old matrix (and the AMG hierarchy that refers to
+          // it) first, so that the old and the new one never coexist
+          d.amg.clear();
+          d.matrix.clear();
           IndexSet owned(n_global);
           owned.add_range(offset, offset + n_local);
           owned.compress();

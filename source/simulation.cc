@@ -751,6 +751,21 @@ namespace veisph
     }
     time = t_new;
     ++step;
+    if (step == 1 && !parameters.output.test_mode)
+      {
+        // halo size and traffic of every rank in the first step (read by benchmarks/performance.py)
+        const auto         g      = particles->ghost_statistics();
+        const auto         ghosts = Utilities::MPI::gather(communicator, g.n_ghost);
+        const auto         bytes  = Utilities::MPI::gather(communicator, g.gather_bytes_sent + g.update_bytes_sent);
+        std::ostringstream line;
+        line << "ghost exchange: ghosts=";
+        for (const auto n : ghosts)
+          line << ' ' << n;
+        line << ", bytes per step=";
+        for (const auto n : bytes)
+          line << ' ' << n;
+        pcout << line.str() << std::endl;
+      }
   }
 
 

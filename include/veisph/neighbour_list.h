@@ -21,9 +21,10 @@ namespace veisph
    *
    * For a pair (i, j): r = x_i - x_j, W = W(|r|), G = V dW/dr r/|r| (the
    * uncorrected kernel gradient times the particle volume V), and, once
-   * operators::compute_corrections() has run, Gc = B_i G (Bonet-Lok corrected)
-   * and L (the Laplacian weight: <lap phi>_i = sum_j L_ij (phi_j - phi_i)).
-   * Storage is kept between steps.
+   * operators::compute_corrections() has run, the Bonet-Lok matrix B_i of
+   * every owned particle (the corrected gradient B_i G is formed where it is
+   * used, which saves 16 bytes per pair) and L (the Laplacian weight:
+   * <lap phi>_i = sum_j L_ij (phi_j - phi_i)). Storage is kept between steps.
    */
   class NeighbourList
   {
@@ -52,7 +53,8 @@ namespace veisph
     std::vector<Vector2>      r;
     std::vector<double>       W;
     std::vector<Vector2>      G;
-    std::vector<Vector2>      Gc;
+    /** Bonet-Lok correction matrix of every owned particle. */
+    std::vector<Matrix2>      B;
     std::vector<double>       L;
 
   private:

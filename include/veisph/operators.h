@@ -38,7 +38,8 @@ namespace veisph
     parse_laplacian(const std::string &name);
 
     /**
-     * Bonet-Lok correction: B_i = (-sum_j G_ij (x) r_ij)^{-1}, Gc_ij = B_i G_ij,
+     * Bonet-Lok correction: B_i = (-sum_j G_ij (x) r_ij)^{-1} (stored in
+     * NeighbourList::B), Gc_ij = B_i G_ij (formed by the operators below),
      * so that sum_j (phi_j - phi_i) Gc_ij is exact for linear phi. Also fills
      * the Laplacian weights L_ij. Returns the number of particles whose
      * consistent Laplacian fell back to the Morris form (degenerate

@@ -128,6 +128,21 @@ namespace veisph
     std::string
     write_output(const std::string &directory, const unsigned int counter) const;
 
+    /** Halo traffic of this rank, for performance reports. */
+    struct GhostStatistics
+    {
+      /** Ghost particles received by the last gather(). */
+      unsigned int n_ghost = 0;
+      /** Bytes of particle records sent to other ranks by the last gather(). */
+      std::size_t gather_bytes_sent = 0;
+      /** Bytes sent by update_ghosts() since the last gather(). */
+      std::size_t update_bytes_sent = 0;
+    };
+
+    /** This rank's ghost count and halo traffic (see GhostStatistics). */
+    GhostStatistics
+    ghost_statistics() const;
+
     /** Particles lost (deal.II particle_lost signal) since construction. */
     unsigned int
     n_lost_particles() const;

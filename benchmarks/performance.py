@@ -1,0 +1,418 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
+# SPDX-FileCopyrightText: Copyright (c) 2026 The veisph authors
+"""Speed and scale of veisph: time per particle-step by phase, PPE iterations
+and peak memory per particle, for N = 1e3 ... 1e6 particles on 1 and 2 ranks.
+
+Usage (from the repository root; about 45 minutes on 2 cores, --quick about 5):
+
+    /usr/bin/python3 benchmarks/performance.py [--quick] [--binary build/veisph]
+
+Cases, each a fixed small number of steps (Time/Maximum steps), no particle
+output, no reference-solution evaluation:
+
+* ``tg``: prm/taylor_green.prm at dx = 1/32 on an L x L doubly periodic box
+  (L = 1, 3, 10, 31: N = 1e3 ... 1e6; the initial field has period 1, so
+  every L is L^2 copies of the unit case);
+* ``poiseuille``: prm/poiseuille_newtonian.prm at dx = 1/30, channel of
+  length Lx = 1, 11, 111, 1111 (N = 900 ... 1e6);
+* ``oldroyd_b``: prm/poiseuille.prm (Oldroyd-B, log-conformation), same sizes.
+
+These "size" series keep the resolution, so every phase should be O(N),
+the PPE solve included. A "resolution" series (fixed unit domain, dx refined:
+N = 1e3 ... 1e5, 1 rank) shows how the PPE iterations grow with N for
+Jacobi and ML AMG. Strong scaling compares 1 and 2 ranks at the same N,
+weak scaling 1 rank at N against 2 ranks at about 2N.
+
+Writes benchmarks/results/performance.csv (one row per run, repeats
+included) and performance_summary.csv (medians), and the charts
+performance_cost_vs_n.png, performance_ppe.png, performance_scaling.png.
+"""
+
+import argparse
+import csv
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import run_case  # noqa: E402
+
+RESULTS = run_case.REPO_ROOT / "benchmarks" / "results"
+
+#: TimerOutput sections, in step order, and the phase names of the charts
+PHASES = ["sort and ghosts", "mirrors", "neighbour lists", "corrections",
+          "shifting", "operators", "polymer stress", "pressure assembly",
+          "pressure solve"]
+
+CASES = {
+    "tg": "prm/taylor_green.prm",
+    "poiseuille": "prm/poiseuille_newtonian.prm",
+    "oldroyd_b": "prm/poiseuille.prm",
+}
+
+TG_DX = 1.0 / 32
+CHANNEL_DX = 1.0 / 30
+
+
+def geometry_sets(case, size):
+    """--set entries for the size-series member 'size' (box side L or channel length Lx)."""
+    if case == "tg":
+        return {"Discretisation/Particle spacing": TG_DX,
+                "Geometry/Nodes": f"0,0 ; {size},0 ; {size},{size} ; 0,{size}"}
+    return {"Discretisation/Particle spacing": CHANNEL_DX,
+            "Geometry/Nodes": f"0,0 ; {size},0 ; {size},1 ; 0,1"}
+
+
+def expected_particles(case, size, dx=None):
+    """Particle count of a lattice run (for labels and for choosing steps)."""
+    if case == "tg":
+        dx = dx or TG_DX
+        return round(size / dx) ** 2
+    dx = dx or CHANNEL_DX
+    return round(size / dx) * round(1 / dx)
+
+
+def run_one(args, case, sets, ranks, label, repeat):
+    """Run one configuration; return a dict row for performance.csv."""
+    sets = dict(sets)
+    sets.update({"Output/Write particles": False,
+                 "Output/Reference solution": "none",
+                 "Output/Progress interval": 100000,
+                 "Output/Interval": 1e9})
+    outdir = Path(args.workdir) / f"{label}-r{ranks}-{repeat}"
+    result = run_case.run(CASES[case], outdir, sets=sets, ranks=ranks,
+                          binary=args.binary, timeout=args.timeout)
+    summary = run_case.read_csv(outdir / "run_summary.csv")
+    summary = dict(zip(summary["quantity"], summary["value"]))
+    timing = result["timing"]
+    sections = dict(zip(timing["section"], timing["wall_seconds"]))
+    statistics = result["statistics"]
+    steps = int(summary["steps"])
+    n = int(summary["particles"])
+    row = {"case": case, "label": label, "ranks": ranks, "repeat": repeat,
+           "preconditioner": sets.get("Pressure solver/Preconditioner", "jacobi"),
+           "dx": sets["Discretisation/Particle spacing"],
+           "particles": n, "steps": steps,
+           "wall_seconds": float(summary["wall_seconds"])}
+    step_seconds = 0.0
+    for phase in PHASES:
+        seconds = float(sections.get(phase, 0.0))
+        step_seconds += seconds
+        row["us_" + phase.replace(" ", "_")] = 1e6 * seconds / (n * steps)
+    row["us_per_particle_step"] = 1e6 * step_seconds / (n * steps)
+    row["seconds_per_step"] = step_seconds / steps
+    row["setup_and_output_seconds"] = row["wall_seconds"] - step_seconds
+    iterations = statistics["ppe_iterations"][1:]
+    row["ppe_iterations"] = float(np.mean(iterations)) if len(iterations) else 0.0
+    row["ns_solve_per_row_iteration"] = (1e3 * row["us_pressure_solve"] / row["ppe_iterations"]
+                                         if row["ppe_iterations"] > 0 else 0.0)
+    row["ppe_converged"] = bool(np.all(statistics["ppe_residual"][1:] <= 1.01 * 1e-8))
+    row["peak_rss_bytes_per_particle"] = float(summary["peak_rss_bytes_sum_over_ranks"]) / n
+    row["peak_rss_bytes_max_rank"] = float(summary["peak_rss_bytes_max_rank"])
+    ghosts = parse_ghost_line(result["stdout"])
+    row["ghosts_per_rank"] = ";".join(str(g) for g in ghosts["ghosts"]) if ghosts else ""
+    row["ghost_bytes_per_step_per_rank"] = ";".join(str(b) for b in ghosts["bytes"]) if ghosts else ""
+    print(f"  {label:24s} ranks {ranks} {row['preconditioner']:6s} N {n:8d} steps {steps:3d}: "
+          f"{row['us_per_particle_step']:7.2f} us/particle-step, "
+          f"{row['ppe_iterations']:6.1f} PPE iterations, "
+          f"{row['peak_rss_bytes_per_particle']:8.0f} B/particle", flush=True)
+    return row
+
+
+def parse_ghost_line(stdout):
+    """Read the 'ghost exchange:' line veisph prints after its first sort (if any)."""
+    for line in stdout.splitlines():
+        if line.startswith("ghost exchange:"):
+            fields = dict(part.strip().split("=", 1) for part in line[len("ghost exchange:"):].split(",")
+                          if "=" in part)
+            return {"ghosts": [int(v) for v in fields.get("ghosts", "").split()],
+                    "bytes": [int(v) for v in fields.get("bytes per step", "").split()]}
+    return None
+
+
+def steps_for(n, quick):
+    """A fixed small number of steps: fewer for the big runs."""
+    if n >= 5e5:
+        return 2
+    if n >= 5e4:
+        return 3
+    return 5 if quick else 10
+
+
+def repeats_for(n, args):
+    if args.quick or n >= 5e5:
+        return 1
+    return 2 if n >= 5e4 else args.repeats
+
+
+#: Jacobi's iteration count grows with the domain size in units of dx: allow
+#: enough iterations, and warn rather than stop if a big run still does not converge
+SOLVER_SETS = {"Pressure solver/Maximum iterations": 20000, "Pressure solver/On non-convergence": "warn"}
+
+
+def plan(args):
+    """The list of runs: (case, sets, ranks, label, repeats)."""
+    runs = []
+    sizes = {"tg": [1, 3, 10, 31], "poiseuille": [1, 11, 111, 1111], "oldroyd_b": [1, 11, 111, 1111]}
+    if args.quick:
+        sizes = {"tg": [1, 3, 10], "poiseuille": [1, 11, 111], "oldroyd_b": [1, 11]}
+    for case, members in sizes.items():
+        for size in members:
+            n = expected_particles(case, size)
+            if n > args.max_particles:
+                continue
+            sets = geometry_sets(case, size)
+            sets.update(SOLVER_SETS)
+            sets["Time/Maximum steps"] = steps_for(n, args.quick)
+            # at 1e6 the Oldroyd-B channel runs once, on 1 rank with Jacobi (time budget)
+            big_viscoelastic = case == "oldroyd_b" and n >= 5e5
+            for ranks in args.ranks:
+                if ranks == 1 or not big_viscoelastic:
+                    runs.append((case, sets, ranks, f"{case}-size-{size}", repeats_for(n, args)))
+            if not big_viscoelastic:
+                amg = dict(sets, **{"Pressure solver/Preconditioner": "amg"})
+                runs.append((case, amg, 1, f"{case}-size-{size}-amg", repeats_for(n, args)))
+    # weak scaling: about 1e5 particles per rank (TG L = 10 -> 14, channel Lx = 111 -> 222)
+    if not args.quick and 2 in args.ranks:
+        for case, size in (("tg", 14), ("poiseuille", 222)):
+            sets = geometry_sets(case, size)
+            sets.update(SOLVER_SETS)
+            sets["Time/Maximum steps"] = steps_for(1e5, False)
+            runs.append((case, sets, 2, f"{case}-size-{size}", 2))
+    # resolution series on the unit domain: PPE iterations against N
+    resolutions = {"tg": [32, 100, 316], "poiseuille": [30, 100, 316]}
+    if args.quick:
+        resolutions = {"tg": [32, 100], "poiseuille": [30, 100]}
+    for case, inverse_dxs in resolutions.items():
+        for inverse_dx in inverse_dxs:
+            dx = 1.0 / inverse_dx
+            n = expected_particles(case, 1, dx)
+            for preconditioner in ("jacobi", "amg"):
+                sets = {"Discretisation/Particle spacing": dx,
+                        "Time/Maximum steps": steps_for(n, args.quick),
+                        "Pressure solver/Preconditioner": preconditioner}
+                sets.update(SOLVER_SETS)
+                label = f"{case}-dx-{inverse_dx}" + ("-amg" if preconditioner == "amg" else "")
+                runs.append((case, sets, 1, label, 1))
+    return runs
+
+
+def median_rows(rows):
+    """Median over repeats of every numeric column, per (label, ranks)."""
+    groups = {}
+    for row in rows:
+        groups.setdefault((row["label"], row["ranks"]), []).append(row)
+    out = []
+    for (label, ranks), members in groups.items():
+        merged = dict(members[0])
+        for key, value in members[0].items():
+            if isinstance(value, (int, float)) and key not in ("ranks", "repeat", "particles", "steps"):
+                merged[key] = float(np.median([m[key] for m in members]))
+        merged["repeats"] = len(members)
+        out.append(merged)
+    return out
+
+
+def write_csv(path, rows):
+    keys = []
+    for row in rows:
+        for key in row:
+            if key not in keys:
+                keys.append(key)
+    with open(path, "w", newline="") as stream:
+        writer = csv.DictWriter(stream, fieldnames=keys)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow(row)
+
+
+def fit_exponent(n, t):
+    """Least-squares slope of log t against log n (NaN with fewer than 2 points)."""
+    n, t = np.asarray(n, float), np.asarray(t, float)
+    keep = (n > 0) & (t > 0)
+    if keep.sum() < 2:
+        return math.nan
+    return float(np.polyfit(np.log(n[keep]), np.log(t[keep]), 1)[0])
+
+
+def size_series(summary, case, ranks=1, preconditioner="jacobi"):
+    rows = [r for r in summary if r["case"] == case and r["ranks"] == ranks and "-size-" in r["label"]
+            and r["preconditioner"] == preconditioner]
+    return sorted(rows, key=lambda r: r["particles"])
+
+
+def plot_cost(summary, path):
+    """Time per step against N (log-log) per phase, with fitted exponents."""
+    figure, axes = plt.subplots(1, 3, figsize=(17, 5.5))
+    exponents = {}
+    for axis, case in zip(axes, CASES):
+        rows = size_series(summary, case)
+        if not rows:
+            continue
+        n = [r["particles"] for r in rows]
+        for phase in PHASES + ["total"]:
+            if phase == "total":
+                seconds = [r["seconds_per_step"] for r in rows]
+            else:
+                seconds = [r["us_" + phase.replace(" ", "_")] * 1e-6 * r["particles"] for r in rows]
+            if max(seconds) <= 0:
+                continue
+            slope = fit_exponent(n, seconds)
+            exponents[(case, phase)] = slope
+            axis.loglog(n, seconds, "o-" if phase != "total" else "k*-", label=f"{phase} ({slope:.2f})",
+                        linewidth=2.5 if phase == "total" else 1.2)
+        axis.set_title(f"{case}: time per step (1 rank, Jacobi), fitted exponent")
+        axis.set_xlabel("particles N")
+        axis.set_ylabel("seconds per step")
+        axis.grid(True, which="both", alpha=0.3)
+        axis.legend(fontsize=7)
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+    return exponents
+
+
+def plot_ppe(summary, path):
+    """PPE iterations and solve time per step against N, Jacobi against AMG."""
+    figure, axes = plt.subplots(1, 2, figsize=(13, 5))
+    for case, marker in (("tg", "o"), ("poiseuille", "s"), ("oldroyd_b", "^")):
+        for series, style in (("size", "-"), ("dx", ":")):
+            for preconditioner, colour in (("jacobi", "tab:blue"), ("amg", "tab:red")):
+                rows = sorted([r for r in summary if r["case"] == case and r["ranks"] == 1
+                               and f"-{series}-" in r["label"] and r["preconditioner"] == preconditioner],
+                              key=lambda r: r["particles"])
+                if not rows:
+                    continue
+                n = [r["particles"] for r in rows]
+                label = f"{case} {preconditioner} ({'domain grows' if series == 'size' else 'dx refined'})"
+                axes[0].loglog(n, [max(r["ppe_iterations"], 0.5) for r in rows], marker + style,
+                               color=colour, label=label)
+                axes[1].loglog(n, [r["us_pressure_solve"] * 1e-6 * r["particles"] +
+                                   r["us_pressure_assembly"] * 1e-6 * r["particles"] for r in rows],
+                               marker + style, color=colour, label=label)
+    axes[0].set_ylabel("PPE iterations per step")
+    axes[1].set_ylabel("PPE assembly + solve, seconds per step")
+    for axis in axes:
+        axis.set_xlabel("particles N")
+        axis.grid(True, which="both", alpha=0.3)
+        axis.legend(fontsize=7)
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+
+
+def scaling_table(summary):
+    """Strong (same N, 1 -> 2 ranks) and weak (N -> about 2N) scaling rows."""
+    strong, weak = [], []
+    by_key = {(r["label"], r["ranks"]): r for r in summary}
+    for (label, ranks), row in by_key.items():
+        if ranks == 2 and (label, 1) in by_key:
+            one = by_key[(label, 1)]
+            speedup = one["seconds_per_step"] / row["seconds_per_step"]
+            strong.append({"case": row["case"], "label": label, "particles": row["particles"],
+                           "seconds_per_step_1": one["seconds_per_step"],
+                           "seconds_per_step_2": row["seconds_per_step"],
+                           "speedup": speedup, "efficiency": speedup / 2,
+                           "solve_speedup": (one["us_pressure_solve"] / row["us_pressure_solve"]
+                                             if row["us_pressure_solve"] > 0 else math.nan)})
+    for case, base, doubled in (("tg", "tg-size-10", "tg-size-14"),
+                                ("poiseuille", "poiseuille-size-111", "poiseuille-size-222")):
+        if (base, 1) in by_key and (doubled, 2) in by_key:
+            one, two = by_key[(base, 1)], by_key[(doubled, 2)]
+            # efficiency: time per particle-step per rank, 1 rank over 2 ranks
+            efficiency = one["us_per_particle_step"] / (2 * two["us_per_particle_step"])
+            weak.append({"case": case, "particles_1": one["particles"], "particles_2": two["particles"],
+                         "seconds_per_step_1": one["seconds_per_step"],
+                         "seconds_per_step_2": two["seconds_per_step"],
+                         "ppe_iterations_1": one["ppe_iterations"], "ppe_iterations_2": two["ppe_iterations"],
+                         "weak_efficiency": efficiency})
+    return sorted(strong, key=lambda r: (r["case"], r["particles"])), weak
+
+
+def plot_scaling(strong, weak, path):
+    figure, axes = plt.subplots(1, 2, figsize=(13, 5))
+    for case, marker in (("tg", "o"), ("poiseuille", "s"), ("oldroyd_b", "^")):
+        rows = [r for r in strong if r["case"] == case]
+        if rows:
+            axes[0].semilogx([r["particles"] for r in rows], [r["speedup"] for r in rows], marker + "-",
+                             label=f"{case} speed-up (whole step)")
+            axes[0].semilogx([r["particles"] for r in rows], [r["solve_speedup"] for r in rows], marker + ":",
+                             label=f"{case} speed-up (PPE solve)")
+    axes[0].axhline(2, color="k", linewidth=0.8)
+    axes[0].axhline(1.8, color="k", linestyle="--", linewidth=0.8, label="target 1.8")
+    axes[0].set_xlabel("particles N")
+    axes[0].set_ylabel("speed-up 1 -> 2 ranks (efficiency = speed-up / 2)")
+    axes[0].set_title("strong scaling, Jacobi")
+    axes[0].legend(fontsize=7)
+    axes[0].grid(True, which="both", alpha=0.3)
+    if weak:
+        names = [w["case"] for w in weak]
+        axes[1].bar(names, [w["weak_efficiency"] for w in weak])
+        axes[1].axhline(1, color="k", linewidth=0.8)
+        axes[1].set_ylabel("weak efficiency (1 rank, N) / (2 ranks, 2N)")
+        axes[1].set_title("weak scaling, about 1e5 particles per rank")
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--binary", default="build/veisph")
+    parser.add_argument("--quick", action="store_true", help="N <= 1e5, one repeat, fewer steps")
+    parser.add_argument("--repeats", type=int, default=3, help="repeats of the runs below 5e5 particles")
+    parser.add_argument("--ranks", default="1,2", help="comma-separated rank counts")
+    parser.add_argument("--max-particles", type=float, default=1.1e6)
+    parser.add_argument("--workdir", default="/tmp/veisph-performance")
+    parser.add_argument("--timeout", type=float, default=3600)
+    parser.add_argument("--plot-only", action="store_true", help="redraw from performance.csv")
+    args = parser.parse_args()
+    args.ranks = [int(r) for r in args.ranks.split(",")]
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    raw_path = RESULTS / "performance.csv"
+
+    if args.plot_only:
+        rows = []
+        for row in csv.DictReader(open(raw_path)):
+            for key, value in row.items():
+                try:
+                    row[key] = int(value) if key in ("ranks", "repeat", "particles", "steps") else float(value)
+                except ValueError:
+                    pass
+            rows.append(row)
+    else:
+        rows = []
+        for case, sets, ranks, label, repeats in plan(args):
+            for repeat in range(repeats):
+                rows.append(run_one(args, case, sets, ranks, label, repeat))
+                write_csv(raw_path, rows)
+    summary = median_rows(rows)
+    write_csv(RESULTS / "performance_summary.csv", summary)
+    exponents = plot_cost(summary, RESULTS / "performance_cost_vs_n.png")
+    plot_ppe(summary, RESULTS / "performance_ppe.png")
+    strong, weak = scaling_table(summary)
+    plot_scaling(strong, weak, RESULTS / "performance_scaling.png")
+    write_csv(RESULTS / "performance_scaling.csv", strong + weak)
+
+    print("\nfitted exponents of time per step against N (1 rank, Jacobi, domain grows):")
+    for (case, phase), slope in exponents.items():
+        print(f"  {case:11s} {phase:18s} {slope:5.2f}")
+    print("\nstrong scaling:")
+    for row in strong:
+        print(f"  {row['label']:24s} N {row['particles']:8d}: speed-up {row['speedup']:.2f}, "
+              f"efficiency {row['efficiency']:.2f} (solve {row['solve_speedup']:.2f})")
+    for row in weak:
+        print(f"  weak {row['case']}: N {row['particles_1']} (1 rank) -> {row['particles_2']} (2 ranks): "
+              f"efficiency {row['weak_efficiency']:.2f}, PPE iterations {row['ppe_iterations_1']:.1f} -> "
+              f"{row['ppe_iterations_2']:.1f}")
+
+
+if __name__ == "__main__":
+    main()
