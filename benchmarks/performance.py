@@ -4,7 +4,7 @@
 """Speed and scale of veisph: time per particle-step by phase, PPE iterations
 and peak memory per particle, for N = 1e3 ... 1e6 particles on 1 and 2 ranks.
 
-Usage (from the repository root; about 45 minutes on 2 cores, --quick about 5):
+Usage (from the repository root; about 75 minutes on 2 cores, --quick about 5):
 
     /usr/bin/python3 benchmarks/performance.py [--quick] [--binary build/veisph]
 
@@ -18,6 +18,10 @@ output, no reference-solution evaluation:
   length Lx = 1, 11, 111, 1111 (N = 900 ... 1e6);
 * ``oldroyd_b``: prm/poiseuille.prm (Oldroyd-B, log-conformation), same sizes.
 
+Jacobi needs thousands of iterations per step in the long channels (Lx = 111:
+3307 and 1528 in the first two steps), so the channels at N >= 1e5 run with
+ML AMG only; Taylor-Green runs both preconditioners at every size.
+
 These "size" series keep the resolution, so every phase should be O(N),
 the PPE solve included. A "resolution" series (fixed unit domain, dx refined:
 N = 1e3 ... 1e5, 1 rank) shows how the PPE iterations grow with N for
@@ -25,7 +29,8 @@ Jacobi and ML AMG. Strong scaling compares 1 and 2 ranks at the same N,
 weak scaling 1 rank at N against 2 ranks at about 2N.
 
 Writes benchmarks/results/performance.csv (one row per run, repeats
-included) and performance_summary.csv (medians), and the charts
+included), performance_summary.csv (medians), performance_scaling.csv,
+performance_tables.md (the tables of doc/benchmarks.md), and the charts
 performance_cost_vs_n.png, performance_ppe.png, performance_scaling.png.
 """
 
@@ -171,21 +176,28 @@ def plan(args):
             sets = geometry_sets(case, size)
             sets.update(SOLVER_SETS)
             sets["Time/Maximum steps"] = steps_for(n, args.quick)
-            # at 1e6 the Oldroyd-B channel runs once, on 1 rank with Jacobi (time budget)
-            big_viscoelastic = case == "oldroyd_b" and n >= 5e5
+            amg = dict(sets, **{"Pressure solver/Preconditioner": "amg"})
+            # Jacobi in a long channel needs thousands of iterations (3307 and
+            # 1528 in the first two steps at Lx = 111, 140 s per step): the
+            # channels at N >= 1e5 run with AMG only (1 and 2 ranks), the
+            # Oldroyd-B channel at 1e6 on 1 rank only
+            jacobi = case == "tg" or n < 5e4
             for ranks in args.ranks:
-                if ranks == 1 or not big_viscoelastic:
+                if jacobi:
                     runs.append((case, sets, ranks, f"{case}-size-{size}", repeats_for(n, args)))
-            if not big_viscoelastic:
-                amg = dict(sets, **{"Pressure solver/Preconditioner": "amg"})
+                if not jacobi and (ranks == 1 or not (case == "oldroyd_b" and n >= 5e5)):
+                    runs.append((case, amg, ranks, f"{case}-size-{size}-amg", repeats_for(n, args)))
+            if jacobi:
                 runs.append((case, amg, 1, f"{case}-size-{size}-amg", repeats_for(n, args)))
     # weak scaling: about 1e5 particles per rank (TG L = 10 -> 14, channel Lx = 111 -> 222)
     if not args.quick and 2 in args.ranks:
-        for case, size in (("tg", 14), ("poiseuille", 222)):
+        for case, size, preconditioner in (("tg", 14, "jacobi"), ("poiseuille", 222, "amg")):
             sets = geometry_sets(case, size)
             sets.update(SOLVER_SETS)
             sets["Time/Maximum steps"] = steps_for(1e5, False)
-            runs.append((case, sets, 2, f"{case}-size-{size}", 2))
+            sets["Pressure solver/Preconditioner"] = preconditioner
+            suffix = "-amg" if preconditioner == "amg" else ""
+            runs.append((case, sets, 2, f"{case}-size-{size}{suffix}", 2))
     # resolution series on the unit domain: PPE iterations against N
     resolutions = {"tg": [32, 100, 316], "poiseuille": [30, 100, 316]}
     if args.quick:
@@ -249,32 +261,34 @@ def size_series(summary, case, ranks=1, preconditioner="jacobi"):
 
 
 def plot_cost(summary, path):
-    """Time per step against N (log-log) per phase, with fitted exponents."""
-    figure, axes = plt.subplots(1, 3, figsize=(17, 5.5))
+    """Time per step against N (log-log) per phase, with fitted exponents (Jacobi top, AMG bottom)."""
+    figure, axes = plt.subplots(2, 3, figsize=(17, 10))
     exponents = {}
-    for axis, case in zip(axes, CASES):
-        rows = size_series(summary, case)
-        if not rows:
-            continue
-        n = [r["particles"] for r in rows]
-        for phase in PHASES + ["total"]:
-            if phase == "total":
-                seconds = [r["seconds_per_step"] for r in rows]
-            else:
-                seconds = [r["us_" + phase.replace(" ", "_")] * 1e-6 * r["particles"] for r in rows]
-            if max(seconds) <= 0:
+    for row_axes, preconditioner in zip(axes, ("jacobi", "amg")):
+        for axis, case in zip(row_axes, CASES):
+            rows = size_series(summary, case, preconditioner=preconditioner)
+            if len(rows) < 2:
+                axis.set_visible(False)
                 continue
-            slope = fit_exponent(n, seconds)
-            exponents[(case, phase)] = slope
-            axis.loglog(n, seconds, "o-" if phase != "total" else "k*-", label=f"{phase} ({slope:.2f})",
-                        linewidth=2.5 if phase == "total" else 1.2)
-        axis.set_title(f"{case}: time per step (1 rank, Jacobi), fitted exponent")
-        axis.set_xlabel("particles N")
-        axis.set_ylabel("seconds per step")
-        axis.grid(True, which="both", alpha=0.3)
-        axis.legend(fontsize=7)
+            n = [r["particles"] for r in rows]
+            for phase in PHASES + ["total"]:
+                if phase == "total":
+                    seconds = [r["seconds_per_step"] for r in rows]
+                else:
+                    seconds = [r["us_" + phase.replace(" ", "_")] * 1e-6 * r["particles"] for r in rows]
+                if max(seconds) <= 0:
+                    continue
+                slope = fit_exponent(n, seconds)
+                exponents[(case, preconditioner, phase)] = slope
+                axis.loglog(n, seconds, "o-" if phase != "total" else "k*-", label=f"{phase} ({slope:.2f})",
+                            linewidth=2.5 if phase == "total" else 1.2)
+            axis.set_title(f"{case}, {preconditioner}: time per step (1 rank), fitted exponent", fontsize=9)
+            axis.set_xlabel("particles N (domain grows at fixed dx)")
+            axis.set_ylabel("seconds per step")
+            axis.grid(True, which="both", alpha=0.3)
+            axis.legend(fontsize=7)
     figure.tight_layout()
-    figure.savefig(path, dpi=110)
+    figure.savefig(path, dpi=100)
     plt.close(figure)
     return exponents
 
@@ -323,7 +337,7 @@ def scaling_table(summary):
                            "solve_speedup": (one["us_pressure_solve"] / row["us_pressure_solve"]
                                              if row["us_pressure_solve"] > 0 else math.nan)})
     for case, base, doubled in (("tg", "tg-size-10", "tg-size-14"),
-                                ("poiseuille", "poiseuille-size-111", "poiseuille-size-222")):
+                                ("poiseuille", "poiseuille-size-111-amg", "poiseuille-size-222-amg")):
         if (base, 1) in by_key and (doubled, 2) in by_key:
             one, two = by_key[(base, 1)], by_key[(doubled, 2)]
             # efficiency: time per particle-step per rank, 1 rank over 2 ranks
@@ -363,6 +377,48 @@ def plot_scaling(strong, weak, path):
     plt.close(figure)
 
 
+def markdown_tables(summary, strong, weak, exponents):
+    """The tables of doc/benchmarks.md ("Speed and scale"), as markdown text."""
+    short = {"sort and ghosts": "sort", "mirrors": "mirr", "neighbour lists": "nlist", "corrections": "corr",
+             "shifting": "shift", "operators": "ops", "polymer stress": "poly", "pressure assembly": "asm",
+             "pressure solve": "solve"}
+    lines = ["| run | ranks | prec. | N | steps | repeats | µs/particle-step | " +
+             " | ".join(short[p] for p in PHASES) + " | PPE iters | ns/(row·iter) | B/particle (peak RSS) |",
+             "|" + "---|" * (10 + len(PHASES))]
+    for r in sorted(summary, key=lambda r: (r["case"], "-dx-" in r["label"], r["preconditioner"], r["particles"],
+                                            r["ranks"])):
+        lines.append(f"| {r['label']} | {r['ranks']} | {r['preconditioner']} | {r['particles']} | {r['steps']} | "
+                     f"{r['repeats']} | {r['us_per_particle_step']:.2f} | " +
+                     " | ".join(f"{r['us_' + p.replace(' ', '_')]:.2f}" for p in PHASES) +
+                     f" | {r['ppe_iterations']:.1f} | {r['ns_solve_per_row_iteration']:.1f} | "
+                     f"{r['peak_rss_bytes_per_particle']:.0f} |")
+    lines += ["", "| case | prec. | " + " | ".join(short[p] for p in PHASES) + " | total |",
+              "|" + "---|" * (3 + len(PHASES))]
+    keys = sorted({(c, pr) for (c, pr, _) in exponents})
+    for case, preconditioner in keys:
+        lines.append(f"| {case} | {preconditioner} | " +
+                     " | ".join(f"{exponents.get((case, preconditioner, p), math.nan):.2f}"
+                                for p in PHASES + ["total"]) + " |")
+    lines += ["", "| run | N | s/step 1 rank | s/step 2 ranks | speed-up | efficiency | solve speed-up |",
+              "|---|---|---|---|---|---|---|"]
+    for r in strong:
+        lines.append(f"| {r['label']} | {r['particles']} | {r['seconds_per_step_1']:.3g} | "
+                     f"{r['seconds_per_step_2']:.3g} | {r['speedup']:.2f} | {r['efficiency']:.2f} | "
+                     f"{r['solve_speedup']:.2f} |")
+    lines += ["", "| case | N 1 rank | N 2 ranks | s/step 1 rank | s/step 2 ranks | PPE iters 1 | PPE iters 2 | "
+              "weak efficiency |", "|---|---|---|---|---|---|---|---|"]
+    for w in weak:
+        lines.append(f"| {w['case']} | {w['particles_1']} | {w['particles_2']} | {w['seconds_per_step_1']:.3g} | "
+                     f"{w['seconds_per_step_2']:.3g} | {w['ppe_iterations_1']:.1f} | {w['ppe_iterations_2']:.1f} | "
+                     f"{w['weak_efficiency']:.2f} |")
+    ghost_rows = [r for r in summary if r["ranks"] == 2 and r.get("ghosts_per_rank")]
+    lines += ["", "| run (2 ranks) | N | ghosts per rank | halo bytes sent per step per rank |", "|---|---|---|---|"]
+    for r in sorted(ghost_rows, key=lambda r: (r["case"], r["particles"])):
+        lines.append(f"| {r['label']} | {r['particles']} | {r['ghosts_per_rank']} | "
+                     f"{r['ghost_bytes_per_step_per_rank']} |")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--binary", default="build/veisph")
@@ -373,13 +429,15 @@ def main():
     parser.add_argument("--workdir", default="/tmp/veisph-performance")
     parser.add_argument("--timeout", type=float, default=3600)
     parser.add_argument("--plot-only", action="store_true", help="redraw from performance.csv")
+    parser.add_argument("--append", action="store_true",
+                        help="keep the rows of an existing performance.csv and skip the runs it already has")
     args = parser.parse_args()
     args.ranks = [int(r) for r in args.ranks.split(",")]
     RESULTS.mkdir(parents=True, exist_ok=True)
     raw_path = RESULTS / "performance.csv"
 
-    if args.plot_only:
-        rows = []
+    rows = []
+    if (args.plot_only or args.append) and raw_path.exists():
         for row in csv.DictReader(open(raw_path)):
             for key, value in row.items():
                 try:
@@ -387,10 +445,12 @@ def main():
                 except ValueError:
                     pass
             rows.append(row)
-    else:
-        rows = []
+    if not args.plot_only:
+        done = {(row["label"], row["ranks"], row["repeat"]) for row in rows}
         for case, sets, ranks, label, repeats in plan(args):
             for repeat in range(repeats):
+                if (label, ranks, repeat) in done:
+                    continue
                 rows.append(run_one(args, case, sets, ranks, label, repeat))
                 write_csv(raw_path, rows)
     summary = median_rows(rows)
@@ -400,10 +460,11 @@ def main():
     strong, weak = scaling_table(summary)
     plot_scaling(strong, weak, RESULTS / "performance_scaling.png")
     write_csv(RESULTS / "performance_scaling.csv", strong + weak)
+    (RESULTS / "performance_tables.md").write_text(markdown_tables(summary, strong, weak, exponents))
 
     print("\nfitted exponents of time per step against N (1 rank, Jacobi, domain grows):")
-    for (case, phase), slope in exponents.items():
-        print(f"  {case:11s} {phase:18s} {slope:5.2f}")
+    for (case, preconditioner, phase), slope in exponents.items():
+        print(f"  {case:11s} {preconditioner:6s} {phase:18s} {slope:5.2f}")
     print("\nstrong scaling:")
     for row in strong:
         print(f"  {row['label']:24s} N {row['particles']:8d}: speed-up {row['speedup']:.2f}, "
