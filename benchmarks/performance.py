@@ -154,7 +154,7 @@ def steps_for(n, quick):
 def repeats_for(n, args):
     if args.quick or n >= 5e5:
         return 1
-    return 2 if n >= 5e4 else args.repeats
+    return args.big_repeats if n >= 5e4 else args.repeats
 
 
 #: Jacobi's iteration count grows with the domain size in units of dx: allow
@@ -197,7 +197,7 @@ def plan(args):
             sets["Time/Maximum steps"] = steps_for(1e5, False)
             sets["Pressure solver/Preconditioner"] = preconditioner
             suffix = "-amg" if preconditioner == "amg" else ""
-            runs.append((case, sets, 2, f"{case}-size-{size}{suffix}", 2))
+            runs.append((case, sets, 2, f"{case}-size-{size}{suffix}", args.big_repeats))
     # resolution series on the unit domain: PPE iterations against N
     resolutions = {"tg": [32, 100, 316], "poiseuille": [30, 100, 316]}
     if args.quick:
@@ -423,7 +423,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--binary", default="build/veisph")
     parser.add_argument("--quick", action="store_true", help="N <= 1e5, one repeat, fewer steps")
-    parser.add_argument("--repeats", type=int, default=3, help="repeats of the runs below 5e5 particles")
+    parser.add_argument("--repeats", type=int, default=3, help="repeats of the runs below 5e4 particles")
+    parser.add_argument("--big-repeats", type=int, default=2, help="repeats of the runs with 5e4 to 5e5 particles")
     parser.add_argument("--ranks", default="1,2", help="comma-separated rank counts")
     parser.add_argument("--max-particles", type=float, default=1.1e6)
     parser.add_argument("--workdir", default="/tmp/veisph-performance")

@@ -198,6 +198,10 @@ namespace veisph
       d.slot_of_real.resize(n_real, -1);
       d.entry_source.clear();
       d.entry_value.clear();
+      // a row has at most one entry per pair plus the diagonal: reserve that
+      // bound once instead of letting push_back double the capacity
+      d.entry_source.reserve(nl.n_pairs() + n_local);
+      d.entry_value.reserve(nl.n_pairs() + n_local);
       d.entry_start.assign(n_local + 1, 0);
       d.rhs_values.resize(n_local);
       for (unsigned int i = 0; i < n_local; ++i)
