@@ -363,7 +363,7 @@ def plot_scaling(strong, weak, path):
     axes[0].axhline(1.8, color="k", linestyle="--", linewidth=0.8, label="target 1.8")
     axes[0].set_xlabel("particles N")
     axes[0].set_ylabel("speed-up 1 -> 2 ranks (efficiency = speed-up / 2)")
-    axes[0].set_title("strong scaling, Jacobi")
+    axes[0].set_title("strong scaling (Jacobi; channels with N >= 1e5: AMG), benchmark run", fontsize=9)
     axes[0].legend(fontsize=7)
     axes[0].grid(True, which="both", alpha=0.3)
     if weak:
