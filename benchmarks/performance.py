@@ -4,7 +4,7 @@
 """Speed and scale of veisph: time per particle-step by phase, PPE iterations
 and peak memory per particle, for N = 1e3 ... 1e6 particles on 1 and 2 ranks.
 
-Usage (from the repository root; about 75 minutes on 2 cores, --quick about 5):
+Usage (from the repository root; 40-75 minutes on 2 cores depending on their load, --quick about 5):
 
     /usr/bin/python3 benchmarks/performance.py [--quick] [--binary build/veisph]
 
