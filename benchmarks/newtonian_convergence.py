@@ -169,7 +169,10 @@ def taylor_green_metrics(errors):
 
 def poiseuille_metrics(errors):
     """Max Linf error over the output times and the errors at POISEUILLE_TIMES."""
-    metrics = {"linf_error_max": float(np.max(errors["velocity_linf_error"]))}
+    # t = 0 is excluded: the fluid starts at rest, and there the relative
+    # error only measures the series' truncation
+    after = errors["time"] > 1e-12
+    metrics = {"linf_error_max": float(np.max(errors["velocity_linf_error"][after]))}
     for target in POISEUILLE_TIMES:
         row = run_case.nearest_row(errors, "time", target)
         metrics[f"l2_error_t{target:g}"] = float(errors["velocity_l2_error"][row])
