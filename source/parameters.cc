@@ -202,8 +202,10 @@ namespace veisph
     {
       prm.declare_entry("Tolerance", "1e-8", Patterns::Double(0), "Relative residual |Ap-b|/|b| to reach.");
       prm.declare_entry("Maximum iterations", "1000", Patterns::Integer(1), "BiCGStab iteration limit.");
-      prm.declare_entry("Initial guess", "previous", Patterns::Selection("previous|zero"),
-                        "Start from the previous step's pressure or from zero (the reference).");
+      prm.declare_entry("Initial guess", "previous", Patterns::Selection("previous|zero|extrapolated"),
+                        "Start BiCGStab from the previous step's pressure, from zero (the reference), or from the "
+                        "linear extrapolation 2 p^n - p^(n-1) of the last two (particles then also store "
+                        "p^(n-1)).");
       prm.declare_entry("On non-convergence", "stop", Patterns::Selection("stop|warn"),
                         "What a pressure solve that misses the tolerance does.");
       prm.declare_entry("Preconditioner", "jacobi", Patterns::Selection("jacobi|amg"),

@@ -118,6 +118,9 @@ namespace veisph
     PropertyLayout                  layout;
     unsigned int                    velocity_offset = 0;
     unsigned int                    pressure_offset = 0;
+    /** With 'Initial guess = extrapolated': particles also store the pressure of the step before. */
+    bool                            extrapolate_pressure     = false;
+    unsigned int                    previous_pressure_offset = 0;
     /** Whether wall mirrors carry the wall-curvature correction (and particles store grad p). */
     bool                            wall_curvature = false;
     unsigned int                    pressure_gradient_offset = 0;
@@ -285,6 +288,9 @@ namespace veisph
 
     velocity_offset = layout.add("velocity", 2, true);
     pressure_offset = layout.add("pressure", 1, false);
+    extrapolate_pressure = prm.pressure_solver.initial_guess == "extrapolated";
+    if (extrapolate_pressure)
+      previous_pressure_offset = layout.add("previous_pressure", 1, false);
     wall_curvature  = prm.discretisation.wall_curvature_correction;
     if (wall_curvature)
       {
@@ -314,6 +320,8 @@ namespace veisph
         props[velocity_offset]     = initial_velocity->value(x, 0);
         props[velocity_offset + 1] = initial_velocity->value(x, 1);
         props[pressure_offset]     = 0;
+        if (extrapolate_pressure)
+          props[previous_pressure_offset] = 0;
         if (wall_curvature)
           props[pressure_gradient_offset] = props[pressure_gradient_offset + 1] = 0;
         if (viscoelastic)
@@ -1002,7 +1010,9 @@ namespace veisph
     // 5. pressure Poisson equation
     pressure.resize(n_real);
     for (unsigned int i = 0; i < n_local; ++i)
-      pressure[i] = real.properties[std::size_t(i) * np + pressure_offset];
+      pressure[i] = extrapolate_pressure ? 2 * real.properties[std::size_t(i) * np + pressure_offset] -
+                                             real.properties[std::size_t(i) * np + previous_pressure_offset] :
+                                           real.properties[std::size_t(i) * np + pressure_offset];
     const bool same_laplacian = parameters.discretisation.pressure_laplacian == parameters.discretisation.laplacian;
     last_solve = pressure_solver.solve(neighbours, same_laplacian ? neighbours.L : pressure_weights, candidates, real.row, real.id, div_u, !geometry->has_open_patches(),
                                        pressure, *timer);
@@ -1043,6 +1053,8 @@ namespace veisph
           double *props                = &real.properties[std::size_t(i) * np];
           props[velocity_offset]       = u_new[0];
           props[velocity_offset + 1]   = u_new[1];
+          if (extrapolate_pressure)
+            props[previous_pressure_offset] = props[pressure_offset];
           props[pressure_offset]       = pressure[i];
           if (wall_curvature)
             {
