@@ -11,6 +11,8 @@ SET(_newtonian ${CMAKE_CURRENT_SOURCE_DIR}/../poiseuille_startup.prm)
 FOREACH(_n 1 2)
   ADD_TEST(NAME checkpoint/restart_oldroyd_b.mpirun=${_n} COMMAND bash ${_driver} restart $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
   ADD_TEST(NAME checkpoint/restart_newtonian.mpirun=${_n} COMMAND bash ${_driver} restart $<TARGET_FILE:veisph> ${_n} ${_newtonian})
+  ADD_TEST(NAME checkpoint/restart_extrapolated_guess.mpirun=${_n} COMMAND bash ${_driver} restart $<TARGET_FILE:veisph> ${_n}
+           ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille_extrapolated_guess.prm)
   ADD_TEST(NAME checkpoint/other_ranks.mpirun=${_n} COMMAND bash ${_driver} other_ranks $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
   ADD_TEST(NAME checkpoint/failure.mpirun=${_n} COMMAND bash ${_driver} failure $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
   ADD_TEST(NAME checkpoint/repeat.mpirun=${_n} COMMAND bash ${_driver} repeat $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
@@ -19,6 +21,7 @@ ENDFOREACH()
 SET_TESTS_PROPERTIES(
   checkpoint/restart_oldroyd_b.mpirun=1 checkpoint/restart_oldroyd_b.mpirun=2
   checkpoint/restart_newtonian.mpirun=1 checkpoint/restart_newtonian.mpirun=2
+  checkpoint/restart_extrapolated_guess.mpirun=1 checkpoint/restart_extrapolated_guess.mpirun=2
   checkpoint/other_ranks.mpirun=1 checkpoint/other_ranks.mpirun=2
   checkpoint/failure.mpirun=1 checkpoint/failure.mpirun=2
   checkpoint/bad_resume.mpirun=1 checkpoint/bad_resume.mpirun=2
