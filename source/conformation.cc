@@ -121,14 +121,6 @@ namespace veisph
 
 
 
-      std::string
-      to_string(const double x)
-      {
-        std::ostringstream s;
-        s.precision(10);
-        s << x;
-        return s.str();
-      }
     } // namespace
 
 
@@ -191,10 +183,10 @@ namespace veisph
       Vector2 vectors[2];
       eigen_decomposition(A, lambda, vectors);
       AssertThrow(lambda[1] > 0,
-                  dealii::ExcMessage("conformation::log: the matrix [[" + to_string(A[0][0]) + ", " +
-                                     to_string(A[0][1]) + "], [" + to_string(A[1][0]) + ", " + to_string(A[1][1]) +
-                                     "]] is not positive definite (eigenvalues " + to_string(lambda[0]) + ", " +
-                                     to_string(lambda[1]) + ")."));
+                  dealii::ExcMessage("conformation::log: the matrix [[" + number_to_string(A[0][0]) + ", " +
+                                     number_to_string(A[0][1]) + "], [" + number_to_string(A[1][0]) + ", " + number_to_string(A[1][1]) +
+                                     "]] is not positive definite (eigenvalues " + number_to_string(lambda[0]) + ", " +
+                                     number_to_string(lambda[1]) + ")."));
       const double f[2] = {std::log(lambda[0]), std::log(lambda[1])};
       return compose(f, vectors);
     }
@@ -276,7 +268,7 @@ namespace veisph
               const double denominator = 1.0 + k * one_minus_E;
               AssertThrow(denominator > 0,
                           dealii::ExcMessage("Linear PTT relaxation blows up within the step: 1 + epsilon tr(A - I) = " +
-                                             to_string(1.0 + k) +
+                                             number_to_string(1.0 + k) +
                                              " < 0 (epsilon > 1/2 in compression: the model loses positive "
                                              "definiteness)."));
               const double s = E / denominator;

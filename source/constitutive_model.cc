@@ -14,14 +14,6 @@ namespace veisph
   {
     const SymmetricMatrix2 identity = dealii::unit_symmetric_tensor<dim>();
 
-    std::string
-    to_string(const double x)
-    {
-      std::ostringstream s;
-      s.precision(10);
-      s << x;
-      return s.str();
-    }
 
     /** 1/(1 - tr A/L^2), the FENE spring factor; throws if tr A >= L^2. */
     double
@@ -29,7 +21,7 @@ namespace veisph
     {
       const double T = dealii::trace(A);
       AssertThrow(T < L2,
-                  dealii::ExcMessage(std::string(model) + ": tr A = " + to_string(T) + " >= L^2 = " + to_string(L2) +
+                  dealii::ExcMessage(std::string(model) + ": tr A = " + number_to_string(T) + " >= L^2 = " + number_to_string(L2) +
                                      " (the dumbbells are over-extended; the model needs tr A < L^2)."));
       return L2 / (L2 - T);
     }
@@ -51,20 +43,20 @@ namespace veisph
                       dealii::ExcMessage("Constitutive model " + name(type) +
                                          ": the maximum extensibility must satisfy L^2 > 2 (the 2D rest trace); "
                                          "got L^2 = " +
-                                         to_string(L2) + "."));
+                                         number_to_string(L2) + "."));
           break;
         case Type::linear_ptt:
         case Type::exponential_ptt:
           AssertThrow(std::isfinite(epsilon) && epsilon >= 0,
                       dealii::ExcMessage("Constitutive model " + name(type) +
                                          ": the PTT parameter must satisfy epsilon >= 0; got epsilon = " +
-                                         to_string(epsilon) + "."));
+                                         number_to_string(epsilon) + "."));
           break;
         case Type::giesekus:
           AssertThrow(alpha > 0 && alpha <= 0.5,
                       dealii::ExcMessage("Constitutive model giesekus: the mobility must satisfy 0 < alpha <= 0.5; got "
                                          "alpha = " +
-                                         to_string(alpha) + "."));
+                                         number_to_string(alpha) + "."));
           break;
         case Type::newtonian:
         case Type::oldroyd_b:

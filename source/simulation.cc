@@ -165,7 +165,7 @@ namespace veisph
     std::vector<double>  stress_buffer, stress_gradient_buffer, component_values;
     std::vector<Vector2> component_gradient;
     std::vector<Matrix2> field_real, field_cand;
-    std::vector<SymmetricMatrix2> field_shift;
+    std::vector<SymmetricMatrix2> field_shifted;
     bool                 extrapolate_stress = false;
     unsigned int         stress_gradient_offset = 0;
     std::vector<double>  div_u, pressure, p_cand, ghost_buffer, pressure_weights;
@@ -510,24 +510,31 @@ namespace veisph
     // ALE shifting correction: the field (Psi = log A, or A itself) carried
     // to the shifted position, f(x + dr) = f + grad f . dr, with grad f of
     // the step's start values over real particles, ghosts and mirror images
+    const auto conformation_at = [&](const unsigned int i) {
+      const double *   a = &real.properties[std::size_t(i) * np + conformation_offset];
+      SymmetricMatrix2 A;
+      A[0][0] = a[0];
+      A[0][1] = a[1];
+      A[1][1] = a[3];
+      return A;
+    };
     const bool ale = phys.ale_conformation_correction && parameters.shifting.enable;
     if (ale)
       {
+        // field_shifted: the owned particles' f + grad f . dr, the start of their update
         field_real.resize(n_real);
+        field_shifted.resize(n_local);
         for (unsigned int i = 0; i < n_real; ++i)
           {
-            const double *   a = &real.properties[std::size_t(i) * np + conformation_offset];
-            SymmetricMatrix2 A;
-            A[0][0]  = a[0];
-            A[0][1]  = a[1];
-            A[1][1]  = a[3];
+            const SymmetricMatrix2 A = conformation_at(i);
             const SymmetricMatrix2 f = log_form ? conformation::log(A) : A;
+            if (i < n_local)
+              field_shifted[i] = f;
             for (unsigned int r = 0; r < dim; ++r)
               for (unsigned int c = 0; c < dim; ++c)
                 field_real[i][r][c] = f[r][c];
           }
         candidates.expand_tensor_reflected(field_real, field_cand);
-        field_shift.assign(n_local, SymmetricMatrix2());
         component_values.resize(candidates.size());
         for (unsigned int q = 0; q < 3; ++q) // xx, xy, yy
           {
@@ -536,7 +543,7 @@ namespace veisph
               component_values[k] = field_cand[k][r][c];
             operators::gradient(neighbours, component_values, component_gradient);
             for (unsigned int i = 0; i < n_local; ++i)
-              field_shift[i][r][c] = component_gradient[i] * delta_r[i];
+              field_shifted[i][r][c] += component_gradient[i] * delta_r[i];
           }
       }
     double       trace_max = 0, eig_min = std::numeric_limits<double>::max();
@@ -544,24 +551,15 @@ namespace veisph
     for (unsigned int i = 0; i < n_local; ++i)
       {
         double *         a = &real.properties[std::size_t(i) * np + conformation_offset];
-        SymmetricMatrix2 A;
-        A[0][0] = a[0];
-        A[0][1] = a[1];
-        A[1][1] = a[3];
+        SymmetricMatrix2 A = ale && !log_form ? field_shifted[i] : conformation_at(i);
         if (log_form)
           {
-            SymmetricMatrix2 Psi = conformation::log(A);
-            if (ale)
-              Psi += field_shift[i];
+            SymmetricMatrix2 Psi = ale ? field_shifted[i] : conformation::log(A);
             conformation::advance_log_conformation(Psi, grad_u[i], model, Wi, dt);
             A = conformation::exp(Psi);
           }
         else
-          {
-            if (ale)
-              A += field_shift[i];
-            conformation::advance_conformation(A, grad_u[i], model, Wi, dt);
-          }
+          conformation::advance_conformation(A, grad_u[i], model, Wi, dt);
         const double tr   = trace(A);
         const double lmin = conformation::min_eigenvalue(A);
         if (!(std::isfinite(tr) && std::isfinite(lmin) && lmin > 0 && tr < 1e12))

@@ -7,6 +7,9 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
+#include <sstream>
+#include <string>
+
 /**
  * veisph is two-dimensional by construction (line patches and circles); this
  * header fixes the dimension and the small geometric types used everywhere.
@@ -27,6 +30,16 @@ namespace veisph
     Matrix2 m;
     m[0][0] = m[1][1] = 1.0;
     return m;
+  }
+
+  /** @p x with 10 significant digits, for error messages. */
+  inline std::string
+  number_to_string(const double x)
+  {
+    std::ostringstream s;
+    s.precision(10);
+    s << x;
+    return s.str();
   }
 
   /** 2D cross product a_x b_y - a_y b_x. */
