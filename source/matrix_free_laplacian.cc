@@ -173,4 +173,15 @@ namespace veisph
     for (unsigned int i = 0; i < d.n_local; ++i)
       y[d.local_row[i]] = d.inverse_diagonal[i] * x[d.local_row[i]];
   }
+
+
+
+  double
+  MatrixFreeLaplacian::diagonal_sum() const
+  {
+    double sum = 0;
+    for (const double inverse : impl->inverse_diagonal)
+      sum += 1.0 / inverse;
+    return sum;
+  }
 } // namespace veisph

@@ -216,6 +216,13 @@ namespace veisph
                         "How BiCGStab applies the PPE operator: straight from the neighbour list "
                         "('matrix-free', no sparse matrix with Jacobi) or as an assembled Trilinos sparse matrix "
                         "('matrix'). AMG always assembles the matrix for its hierarchy.");
+      prm.declare_entry("Null space", "mean", Patterns::Selection("mean|pin"),
+                        "Without open patches the pressure is fixed only up to a constant. 'mean': the constant "
+                        "mode gets a finite eigenvalue (a rank-one term sigma mean(p) in every operator product), "
+                        "which keeps the system as well conditioned as the rest of its spectrum and spreads the "
+                        "incompatible part of the right-hand side evenly (3x fewer BiCGStab iterations than 'pin'); "
+                        "'pin': one particle's pressure is fixed, which puts that part at the pinned particle "
+                        "(always used with AMG, whose coarse levels need a regular matrix). Either way the output pressure is zero at the particle with the smallest id.");
     }
     prm.leave_subsection();
 
@@ -403,6 +410,7 @@ namespace veisph
     pressure_solver.on_failure         = prm.get("On non-convergence");
     pressure_solver.preconditioner     = prm.get("Preconditioner");
     pressure_solver.matrix_free        = prm.get("Operator") == "matrix-free";
+    pressure_solver.null_space         = prm.get("Null space");
     prm.leave_subsection();
     if (!(pressure_solver.tolerance > 0 && pressure_solver.tolerance < 1))
       input_error(source, "Pressure solver", "Tolerance", "must lie in (0, 1)");

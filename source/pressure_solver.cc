@@ -151,12 +151,18 @@ namespace veisph
       offset = 0;
     Result             result;
 
-    // the pinned particle: the smallest global id
+    // The particle with the smallest global id sets the constant: its row
+    // is pinned to p = 0 ('pin'), or the solution of the regularised system is
+    // shifted to p = 0 there ('mean').
+    // (AMG always pins: ML's coarse levels need a regular matrix.)
+    const bool fix_mean =
+      pin && impl->parameters.null_space == "mean" && impl->parameters.preconditioner != "amg";
     unsigned int local_min = std::numeric_limits<unsigned int>::max();
     for (unsigned int i = 0; i < n_local; ++i)
       local_min = std::min(local_min, ids[i]);
-    const unsigned int pinned_id = pin ? Utilities::MPI::min(local_min, impl->communicator) :
+    const unsigned int gauge_id  = pin ? Utilities::MPI::min(local_min, impl->communicator) :
                                          std::numeric_limits<unsigned int>::max();
+    const unsigned int pinned_id = fix_mean ? std::numeric_limits<unsigned int>::max() : gauge_id;
 
     {
       TimerOutput::Scope scope(timer, "pressure assembly");
@@ -322,15 +328,16 @@ namespace veisph
 
       // Without a Dirichlet part the system is singular with the constants as
       // null space: remove the mean of the right-hand side (after the mirror
-      // terms) so that it is compatible (exactly for a symmetric matrix, to
-      // truncation error otherwise), then pin one particle.
+      // terms), then either pin one particle or give the constant mode a
+      // finite eigenvalue (the solve below).
       if (pin)
         {
           double sum = 0;
           for (unsigned int i = 0; i < n_local; ++i)
             if (ids[i] != pinned_id)
               sum += d.rhs_values[i];
-          const double mean = Utilities::MPI::sum(sum, d.communicator) / std::max(1u, n_global - 1);
+          const unsigned int n_rows = fix_mean ? n_global : n_global - 1;
+          const double       mean   = Utilities::MPI::sum(sum, d.communicator) / std::max(1u, n_rows);
           for (unsigned int i = 0; i < n_local; ++i)
             if (ids[i] != pinned_id)
               d.rhs_values[i] -= mean;
@@ -358,9 +365,6 @@ namespace veisph
         }
       else
         {
-          SolverControl control(impl->parameters.maximum_iterations, impl->parameters.tolerance * b_norm, false,
-                                false);
-          SolverBicgstab<TrilinosWrappers::MPI::Vector> bicgstab(control);
           Implementation &                              d = *impl;
           // the point-Jacobi preconditioner without a matrix
           struct MatrixFreeJacobi
@@ -372,63 +376,134 @@ namespace veisph
               op.apply_jacobi(dst, src);
             }
           } matrix_free_jacobi{d.matrix_free_operator};
+          // 'mean': the constant mode, which A maps to zero, is given the
+          // eigenvalue sigma (the mean diagonal entry, so that it is no
+          // worse conditioned than the rest) by the rank-one term
+          // sigma mean(x) 1. The system is then regular, and with V^T A = 0
+          // its solution satisfies A x = b - (V^T b / V^T 1) 1: the right-hand
+          // side made compatible with the left null vector V, whatever A's
+          // symmetry.
+          double sigma = 0;
+          if (fix_mean)
+            {
+              double local = 0;
+              if (d.parameters.matrix_free)
+                local = d.matrix_free_operator.diagonal_sum();
+              else
+                for (unsigned int i = 0; i < n_local; ++i)
+                  local += d.matrix.diag_element(rows[i]);
+              sigma = Utilities::MPI::sum(local, d.communicator) / std::max(1u, n_global);
+            }
           const auto apply = [&](TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) {
             if (d.parameters.matrix_free)
               d.matrix_free_operator.vmult(dst, src);
             else
               d.matrix_operator.vmult(dst, src);
+            if (fix_mean)
+              dst.add(sigma * src.mean_value());
           };
-          try
+          // the operator BiCGStab sees: A, or ('mean') A + sigma 1 mean(.)
+          struct Regularised
+          {
+            const decltype(apply) &apply_operator;
+            void
+            vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const
             {
-              if (d.parameters.preconditioner == "amg")
-                {
-                  TrilinosWrappers::PreconditionAMG::AdditionalData data;
-                  data.elliptic              = true;
-                  data.higher_order_elements = false;
-                  data.smoother_sweeps       = 2;
-                  data.aggregation_threshold = 0.02;
-                  // The hierarchy is kept while the matrix structure is
-                  // unchanged (the values change a little from step to step):
-                  // it is rebuilt when the structure changes or when the
-                  // iteration count has doubled (and grown by 10) since the last build.
-                  const bool rebuild = d.amg_stale;
-                  if (rebuild)
-                    {
-                      d.amg.initialize(d.matrix, data);
-                      d.amg_stale = false;
-                    }
-                  if (d.parameters.matrix_free)
-                    bicgstab.solve(d.matrix_free_operator, d.solution, d.rhs, d.amg);
-                  else
-                    bicgstab.solve(d.matrix_operator, d.solution, d.rhs, d.amg);
-                  if (rebuild)
-                    d.amg_fresh_iterations = control.last_step();
-                  else if (control.last_step() > std::max(2 * d.amg_fresh_iterations, d.amg_fresh_iterations + 10))
-                    d.amg_stale = true;
-                }
-              else if (d.parameters.matrix_free)
-                bicgstab.solve(d.matrix_free_operator, d.solution, d.rhs, matrix_free_jacobi);
-              else
-                {
-                  d.jacobi.initialize(d.matrix);
+              apply_operator(dst, src);
+            }
+          } regularised{apply};
+          // BiCGStab checks its recursively updated residual (deal.II's
+          // default recomputes b - Ax in every iteration, a third operator
+          // product); the true residual is computed afterwards, and while it
+          // misses the tolerance the solve continues from where it stopped
+          // (at most twice, within the iteration limit).
+          const double target = d.parameters.tolerance * b_norm;
+          const auto   run    = [&](SolverBicgstab<TrilinosWrappers::MPI::Vector> &bicgstab, SolverControl &control) {
+            if (d.parameters.preconditioner == "amg")
+              {
+                TrilinosWrappers::PreconditionAMG::AdditionalData data;
+                data.elliptic              = true;
+                data.higher_order_elements = false;
+                data.smoother_sweeps       = 2;
+                data.aggregation_threshold = 0.02;
+                // The hierarchy is kept while the matrix structure is
+                // unchanged (the values change a little from step to step):
+                // it is rebuilt when the structure changes or when the
+                // iteration count has doubled (and grown by 10) since the last build.
+                const bool rebuild = d.amg_stale;
+                if (rebuild)
+                  {
+                    d.amg.initialize(d.matrix, data);
+                    d.amg_stale = false;
+                  }
+                if (fix_mean)
+                  bicgstab.solve(regularised, d.solution, d.rhs, d.amg);
+                else if (d.parameters.matrix_free)
+                  bicgstab.solve(d.matrix_free_operator, d.solution, d.rhs, d.amg);
+                else
+                  bicgstab.solve(d.matrix_operator, d.solution, d.rhs, d.amg);
+                if (rebuild)
+                  d.amg_fresh_iterations = control.last_step();
+                else if (control.last_step() > std::max(2 * d.amg_fresh_iterations, d.amg_fresh_iterations + 10))
+                  d.amg_stale = true;
+              }
+            else if (d.parameters.matrix_free)
+              {
+                if (fix_mean)
+                  bicgstab.solve(regularised, d.solution, d.rhs, matrix_free_jacobi);
+                else
+                  bicgstab.solve(d.matrix_free_operator, d.solution, d.rhs, matrix_free_jacobi);
+              }
+            else
+              {
+                d.jacobi.initialize(d.matrix);
+                if (fix_mean)
+                  bicgstab.solve(regularised, d.solution, d.rhs, d.jacobi);
+                else
                   bicgstab.solve(d.matrix_operator, d.solution, d.rhs, d.jacobi);
+              }
+          };
+          result.iterations = 0;
+          for (unsigned int attempt = 0;; ++attempt)
+            {
+              SolverControl control(d.parameters.maximum_iterations - result.iterations, target, false, false);
+              SolverBicgstab<TrilinosWrappers::MPI::Vector> bicgstab(
+                control, SolverBicgstab<TrilinosWrappers::MPI::Vector>::AdditionalData(false));
+              bool stopped = false;
+              try
+                {
+                  run(bicgstab, control);
+                }
+              catch (const SolverControl::NoConvergence &)
+                {
+                  stopped     = true;
+                  d.amg_stale = true;
+                }
+              result.iterations += control.last_step();
+              apply(d.residual, d.solution);
+              d.residual -= d.rhs;
+              const double true_residual = d.residual.l2_norm();
+              result.residual            = true_residual / b_norm;
+              if (true_residual <= target * 1.01)
+                break;
+              if (stopped || attempt == 2 || result.iterations >= d.parameters.maximum_iterations)
+                {
+                  result.converged = false;
+                  break;
                 }
             }
-          catch (const SolverControl::NoConvergence &)
-            {
-              result.converged = false;
-              d.amg_stale      = true;
-            }
-          result.iterations = control.last_step();
-          apply(d.residual, d.solution);
-          d.residual -= d.rhs;
-          result.residual = d.residual.l2_norm() / b_norm;
-          if (result.residual > d.parameters.tolerance * 1.01)
-            result.converged = false;
         }
       const double *solution_local = impl->solution.begin();
+      double        gauge          = 0;
+      if (fix_mean)
+        {
+          for (unsigned int i = 0; i < n_local; ++i)
+            if (ids[i] == gauge_id)
+              gauge = solution_local[rows[i] - offset];
+          gauge = Utilities::MPI::sum(gauge, impl->communicator);
+        }
       for (unsigned int i = 0; i < n_local; ++i)
-        pressure[i] = solution_local[rows[i] - offset];
+        pressure[i] = solution_local[rows[i] - offset] - gauge;
     }
     return result;
   }

@@ -75,6 +75,10 @@ namespace veisph
     void
     apply_jacobi(dealii::TrilinosWrappers::MPI::Vector &dst, const dealii::TrilinosWrappers::MPI::Vector &src) const;
 
+    /** Sum of the diagonal entries of the owned rows. */
+    double
+    diagonal_sum() const;
+
   private:
     struct Implementation;
     std::unique_ptr<Implementation> impl;

@@ -100,6 +100,12 @@ namespace veisph
       std::string  preconditioner     = "jacobi";
       /** Apply the operator from the neighbour list (true) or as an assembled matrix. */
       bool         matrix_free        = true;
+      /**
+       * Closed domains (no open patch): "mean" gives the constant mode a
+       * finite eigenvalue by a rank-one term, "pin" fixes the pressure of one
+       * particle.
+       */
+      std::string  null_space         = "mean";
     } pressure_solver;
 
     struct Shifting

@@ -32,9 +32,14 @@ namespace veisph
    * Solved with deal.II's SolverBicgstab on Trilinos vectors with Trilinos'
    * point-Jacobi preconditioner (AztecOO's BiCGStab with Jacobi is broken in
    * deal.II 9.4, see doc/design.md). Without open patches the pressure is
-   * determined up to a constant: the particle with the smallest global id is
-   * pinned to p = 0 (its row becomes the identity). The true residual
-   * |Ap - b|/|b| is computed after every solve.
+   * determined up to a constant: by default ('Null space = mean') the
+   * constant mode gets the mean diagonal entry as its eigenvalue through the
+   * rank-one term sigma mean(p) 1, so the system is regular and no worse
+   * conditioned than its other modes; with 'pin' the particle with the
+   * smallest global id is pinned to p = 0 (its row becomes the identity).
+   * The output pressure is zero at that particle either way. BiCGStab checks
+   * its recursive residual; the true residual |Ap - b|/|b| is computed after
+   * every solve, and the solve continues while it misses the tolerance.
    */
   class PressureSolver
   {

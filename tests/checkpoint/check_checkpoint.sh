@@ -109,10 +109,12 @@ other_ranks)
   check "kinetic energy and max speed agree to 1e-9" $(awk -v w="$worst" 'BEGIN { exit !(w <= 1e-9) }'; echo $?)
   ;;
 failure)
-  # a PPE that may not take more than 45 iterations to 1e-11 fails after
-  # about 120 steps, in the middle of a step (after the particles were
+  # a PPE with one pinned particle (the slowly converging null-space
+  # treatment) that may not take more than 45 iterations to 1e-11 fails
+  # after about 120 steps, in the middle of a step (after the particles were
   # re-binned and moved between ranks); the last good state is the step before
-  strict=(--set 'Pressure solver/Tolerance=1e-11' --set 'Pressure solver/Maximum iterations=45')
+  strict=(--set 'Pressure solver/Tolerance=1e-11' --set 'Pressure solver/Maximum iterations=45'
+          --set 'Pressure solver/Null space=pin')
   run "$nranks" "${strict[@]}" --set 'Output/Directory=failed' --set 'Output/Write particles=true' >failed.log 2>&1
   code=$?
   check "failing run exits with code 3" $([ $code -eq 3 ]; echo $?)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: LGPL-2.1-or-later
-# The plain conformation formulation fails (cleanly reported) where the log formulation holds
-# (tests/high_wi_log_conformation.prm); run at 1 and 2 ranks through the bad-input driver.
+# A high-Wi run of the plain conformation formulation fails and is reported cleanly (the case and
+# why it is not yet a contrast with the log formulation: plain_conformation_fails.prm); run at 1
+# and 2 ranks through the bad-input driver.
 FOREACH(_ranks 1 2)
   ADD_TEST(NAME stability/plain_conformation_fails.mpirun=${_ranks}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../bad_input/check_rejected.sh $<TARGET_FILE:veisph> ${_ranks}
