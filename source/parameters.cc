@@ -11,6 +11,7 @@
 #include <veisph/kernel.h>
 #include <veisph/parameters.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -216,6 +217,11 @@ namespace veisph
                         "How BiCGStab applies the PPE operator: straight from the neighbour list "
                         "('matrix-free', no sparse matrix with Jacobi) or as an assembled Trilinos sparse matrix "
                         "('matrix'). AMG always assembles the matrix for its hierarchy.");
+      prm.declare_entry("Method", "bicgstab", Patterns::Selection("bicgstab|cg"),
+                        "Krylov method: BiCGStab (any operator), or conjugate gradients, which need a symmetric "
+                        "operator: the Morris pressure Laplacian with walls, periodic pairs and corners only "
+                        "(their mirrors are reflections and translations), no circles, no open patches, "
+                        "Jacobi and 'Null space = mean'. One operator product per iteration instead of two.");
       prm.declare_entry("Null space", "mean", Patterns::Selection("mean|pin"),
                         "Without open patches the pressure is fixed only up to a constant. 'mean': the constant "
                         "mode gets a finite eigenvalue (a rank-one term sigma mean(p) in every operator product), "
@@ -411,9 +417,31 @@ namespace veisph
     pressure_solver.preconditioner     = prm.get("Preconditioner");
     pressure_solver.matrix_free        = prm.get("Operator") == "matrix-free";
     pressure_solver.null_space         = prm.get("Null space");
+    pressure_solver.method             = prm.get("Method");
     prm.leave_subsection();
     if (!(pressure_solver.tolerance > 0 && pressure_solver.tolerance < 1))
       input_error(source, "Pressure solver", "Tolerance", "must lie in (0, 1)");
+    if (pressure_solver.method == "cg")
+      {
+        const auto why_not = [&]() -> std::string {
+          if (discretisation.pressure_laplacian != "morris")
+            return "the consistent pressure Laplacian is not symmetric (use 'Discretisation/Pressure Laplacian = "
+                   "morris')";
+          if (!geometry.circles.empty())
+            return "the mirrors of circles are not reflections, so the operator is not symmetric";
+          if (std::find(geometry.patch_types.begin(), geometry.patch_types.end(), "open") !=
+              geometry.patch_types.end())
+            return "the free-surface rows of open patches are not symmetric";
+          if (pressure_solver.preconditioner != "jacobi")
+            return "it is implemented with the Jacobi preconditioner only";
+          if (pressure_solver.null_space != "mean")
+            return "a pinned particle makes the operator unsymmetric (use 'Null space = mean')";
+          return "";
+        };
+        const std::string reason = why_not();
+        if (!reason.empty())
+          input_error(source, "Pressure solver", "Method", "'cg' needs a symmetric operator: " + reason);
+      }
 
     prm.enter_subsection("Shifting");
     shifting.enable              = prm.get_bool("Enable");

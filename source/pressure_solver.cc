@@ -6,6 +6,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/lac/solver_bicgstab.h>
+#include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -412,14 +413,27 @@ namespace veisph
               apply_operator(dst, src);
             }
           } regularised{apply};
-          // BiCGStab checks its recursively updated residual (deal.II's
-          // default recomputes b - Ax in every iteration, a third operator
-          // product); the true residual is computed afterwards, and while it
+          // BiCGStab (or CG) checks its recursively updated residual
+          // (deal.II's BiCGStab by default recomputes b - Ax in every
+          // iteration, a third operator product); the true residual is computed afterwards, and while it
           // misses the tolerance the solve continues from where it stopped
           // (at most twice, within the iteration limit).
           const double target = d.parameters.tolerance * b_norm;
           const auto   run    = [&](SolverBicgstab<TrilinosWrappers::MPI::Vector> &bicgstab, SolverControl &control) {
-            if (d.parameters.preconditioner == "amg")
+            if (d.parameters.method == "cg")
+              {
+                // symmetric operator (checked with the parameters): A, or
+                // A + sigma 1 1^T / N, with the Jacobi diagonal
+                SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+                if (d.parameters.matrix_free)
+                  cg.solve(regularised, d.solution, d.rhs, matrix_free_jacobi);
+                else
+                  {
+                    d.jacobi.initialize(d.matrix);
+                    cg.solve(regularised, d.solution, d.rhs, d.jacobi);
+                  }
+              }
+            else if (d.parameters.preconditioner == "amg")
               {
                 TrilinosWrappers::PreconditionAMG::AdditionalData data;
                 data.elliptic              = true;

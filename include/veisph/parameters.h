@@ -106,6 +106,8 @@ namespace veisph
        * particle.
        */
       std::string  null_space         = "mean";
+      /** Krylov method: "bicgstab", or "cg" where the operator is symmetric. */
+      std::string  method             = "bicgstab";
     } pressure_solver;
 
     struct Shifting
