@@ -239,6 +239,12 @@ namespace veisph
       prm.declare_entry("Tensile coefficient", "0.25", Patterns::Double(0), "R in 1 + R (W/W(dx))^n.");
       prm.declare_entry("Tensile exponent", "4", Patterns::Double(0), "n in 1 + R (W/W(dx))^n.");
       prm.declare_entry("Maximum shift", "0.1", Patterns::Double(0), "Limit of |dr| in units of h.");
+      prm.declare_entry("Diffusion", "fixed", Patterns::Selection("fixed|advective"),
+                        "Shifting diffusivity D in dr = -D grad C: 'fixed', D = C h^2 every step ('Coefficient'; "
+                        "Lind et al. 2012, the reference code), or 'advective', D = C h^2 min(1, dt / dt_CFL) with "
+                        "dt_CFL the step's CFL bound: the same where the CFL limit sets the time step, less where "
+                        "the viscous (or another) limit makes the steps shorter, so that the shifting per unit "
+                        "time does not grow as dt ~ h^2 -> 0.");
     }
     prm.leave_subsection();
 
@@ -449,6 +455,7 @@ namespace veisph
     shifting.tensile_coefficient = prm.get_double("Tensile coefficient");
     shifting.tensile_exponent    = prm.get_double("Tensile exponent");
     shifting.maximum_shift       = prm.get_double("Maximum shift");
+    shifting.diffusion           = prm.get("Diffusion");
     prm.leave_subsection();
     if (shifting.maximum_shift > 0.5)
       input_error(source, "Shifting", "Maximum shift", "must be at most 0.5 (units of h)");

@@ -161,6 +161,8 @@ namespace veisph
 
     // per step results for statistics
     double       last_dt = 0;
+    /** The CFL bound of the last compute_time_step() (for 'Shifting/Diffusion = advective'). */
+    mutable double advective_dt = 0;
     PressureSolver::Result last_solve;
     double       max_shift = 0;
     unsigned int n_mirrors = 0;
@@ -421,7 +423,8 @@ namespace veisph
                        std::to_string(t.maximum_speed) + ", subsection Time) after step " + std::to_string(step) +
                        ", t = " + std::to_string(time) + ".");
     double      dt = std::min(t.maximum_time_step, t.viscous_coefficient * h * h / viscosity);
-    dt             = std::min(dt, t.cfl_coefficient * h / std::max(umax, 1e-10));
+    advective_dt   = t.cfl_coefficient * h / std::max(umax, 1e-10);
+    dt             = std::min(dt, advective_dt);
     if (fmax > 0)
       dt = std::min(dt, t.force_coefficient * std::sqrt(h / fmax));
     if (viscoelastic)
@@ -959,7 +962,11 @@ namespace veisph
         {
           const auto & s    = parameters.shifting;
           const double W_dx = kernel.value(dx);
-          const double D    = s.coefficient * h * h;
+          // 'advective': the shift per step in proportion to dt / dt_CFL (at
+          // most 1), so that the shifting per unit time does not grow where
+          // the viscous or another limit makes the steps shorter
+          const double D = s.coefficient * h * h *
+                           (s.diffusion == "advective" ? std::min(1.0, dt / advective_dt) : 1.0);
           const double limit = s.maximum_shift * h;
           const bool   four  = s.tensile_exponent == 4.0;
           for (unsigned int i = 0; i < n_local; ++i)

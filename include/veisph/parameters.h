@@ -117,6 +117,8 @@ namespace veisph
       double tensile_coefficient = 0.25;
       double tensile_exponent   = 4;
       double maximum_shift      = 0.1;
+      /** "fixed": D = C h^2 per step (Lind et al. 2012, the reference); "advective": D = C h^2 min(1, dt / dt_CFL). */
+      std::string diffusion     = "fixed";
     } shifting;
 
     struct Output
