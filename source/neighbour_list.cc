@@ -26,18 +26,21 @@ namespace veisph
     if (n_local == 0)
       return;
 
-    // Bins of side 'support' on a grid anchored at the origin, so that the
+    // Bins of side support/2 on a grid anchored at the origin, so that the
     // bins around a particle are the same on every rank; within a bin the
-    // candidates are ordered by key. Scanning the 3x3 bins in a fixed order
-    // then visits neighbours in a partition-independent order.
-    Point2 lo, hi;
+    // candidates are ordered by key. Scanning the 5x5 bins in a fixed order
+    // then visits neighbours in a partition-independent order. (Half-support
+    // bins test about 6.25 s^2 of area per particle for the pi s^2 that hold
+    // its neighbours, against 9 s^2 with bins of side s.)
+    constexpr int reach = 2;
+    Point2        lo, hi;
     candidates.owned_bounding_box(0, lo, hi);
-    const double inv = 1.0 / support;
+    const double inv = reach / support;
     long         b_lo[2], b_hi[2];
     for (unsigned int d = 0; d < dim; ++d)
       {
-        b_lo[d] = static_cast<long>(std::floor(lo[d] * inv)) - 1;
-        b_hi[d] = static_cast<long>(std::floor(hi[d] * inv)) + 1;
+        b_lo[d] = static_cast<long>(std::floor(lo[d] * inv)) - reach;
+        b_hi[d] = static_cast<long>(std::floor(hi[d] * inv)) + reach;
       }
     const unsigned int nx = b_hi[0] - b_lo[0] + 1;
     const unsigned int ny = b_hi[1] - b_lo[1] + 1;
@@ -89,8 +92,8 @@ namespace veisph
         const Point2 &     xi = candidates.position[i];
         const unsigned int bx = bin_of[i] % nx;
         const unsigned int by = bin_of[i] / nx;
-        for (unsigned int yy = by - 1; yy <= by + 1; ++yy)
-          for (unsigned int xx = bx - 1; xx <= bx + 1; ++xx)
+        for (unsigned int yy = by - reach; yy <= by + reach; ++yy)
+          for (unsigned int xx = bx - reach; xx <= bx + reach; ++xx)
             {
               const unsigned int b = xx + nx * yy;
               for (unsigned int e = bin_start[b]; e < bin_start[b + 1]; ++e)
