@@ -113,7 +113,11 @@ namespace veisph
             }
         start[i + 1] = neighbour.size();
       }
-    if (neighbour.capacity() > neighbour.size() + neighbour.size() / 16)
+    // Release only a large excess (the first build's estimate): a shrink
+    // copies the arrays, so that for a moment both copies are held, and
+    // repeated shrinks and re-growths under small changes of the pair count
+    // raised the peak memory of a running simulation.
+    if (neighbour.capacity() > neighbour.size() + neighbour.size() / 4)
       {
         neighbour.shrink_to_fit();
         dW.shrink_to_fit();
