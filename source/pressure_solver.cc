@@ -403,8 +403,8 @@ namespace veisph
             if (fix_mean)
               dst.add(sigma * src.mean_value());
           };
-          // the operator BiCGStab sees: A, or ('mean') A + sigma 1 mean(.)
-          struct Regularised
+          // the operator the Krylov solver sees: A, or ('mean') A + sigma 1 mean(.)
+          struct SystemOperator
           {
             const decltype(apply) &apply_operator;
             void
@@ -412,28 +412,30 @@ namespace veisph
             {
               apply_operator(dst, src);
             }
-          } regularised{apply};
+          } system_operator{apply};
           // BiCGStab (or CG) checks its recursively updated residual
           // (deal.II's BiCGStab by default recomputes b - Ax in every
-          // iteration, a third operator product); the true residual is computed afterwards, and while it
-          // misses the tolerance the solve continues from where it stopped
-          // (at most twice, within the iteration limit).
+          // iteration, a third operator product); the true residual is
+          // computed afterwards, and while it misses the tolerance the solve
+          // continues from where it stopped (at most twice, within the
+          // iteration limit).
           const double target = d.parameters.tolerance * b_norm;
-          const auto   run    = [&](SolverBicgstab<TrilinosWrappers::MPI::Vector> &bicgstab, SolverControl &control) {
-            if (d.parameters.method == "cg")
-              {
-                // symmetric operator (checked with the parameters): A, or
-                // A + sigma 1 1^T / N, with the Jacobi diagonal
-                SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
-                if (d.parameters.matrix_free)
-                  cg.solve(regularised, d.solution, d.rhs, matrix_free_jacobi);
-                else
-                  {
-                    d.jacobi.initialize(d.matrix);
-                    cg.solve(regularised, d.solution, d.rhs, d.jacobi);
-                  }
-              }
-            else if (d.parameters.preconditioner == "amg")
+          const auto   run    = [&](SolverControl &control) {
+            const auto solve = [&](const auto &preconditioner) {
+              if (d.parameters.method == "cg")
+                {
+                  // symmetric operator (checked with the parameters)
+                  SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+                  cg.solve(system_operator, d.solution, d.rhs, preconditioner);
+                }
+              else
+                {
+                  SolverBicgstab<TrilinosWrappers::MPI::Vector> bicgstab(
+                    control, SolverBicgstab<TrilinosWrappers::MPI::Vector>::AdditionalData(false));
+                  bicgstab.solve(system_operator, d.solution, d.rhs, preconditioner);
+                }
+            };
+            if (d.parameters.preconditioner == "amg")
               {
                 TrilinosWrappers::PreconditionAMG::AdditionalData data;
                 data.elliptic              = true;
@@ -450,43 +452,28 @@ namespace veisph
                     d.amg.initialize(d.matrix, data);
                     d.amg_stale = false;
                   }
-                if (fix_mean)
-                  bicgstab.solve(regularised, d.solution, d.rhs, d.amg);
-                else if (d.parameters.matrix_free)
-                  bicgstab.solve(d.matrix_free_operator, d.solution, d.rhs, d.amg);
-                else
-                  bicgstab.solve(d.matrix_operator, d.solution, d.rhs, d.amg);
+                solve(d.amg);
                 if (rebuild)
                   d.amg_fresh_iterations = control.last_step();
                 else if (control.last_step() > std::max(2 * d.amg_fresh_iterations, d.amg_fresh_iterations + 10))
                   d.amg_stale = true;
               }
             else if (d.parameters.matrix_free)
-              {
-                if (fix_mean)
-                  bicgstab.solve(regularised, d.solution, d.rhs, matrix_free_jacobi);
-                else
-                  bicgstab.solve(d.matrix_free_operator, d.solution, d.rhs, matrix_free_jacobi);
-              }
+              solve(matrix_free_jacobi);
             else
               {
                 d.jacobi.initialize(d.matrix);
-                if (fix_mean)
-                  bicgstab.solve(regularised, d.solution, d.rhs, d.jacobi);
-                else
-                  bicgstab.solve(d.matrix_operator, d.solution, d.rhs, d.jacobi);
+                solve(d.jacobi);
               }
           };
           result.iterations = 0;
           for (unsigned int attempt = 0;; ++attempt)
             {
               SolverControl control(d.parameters.maximum_iterations - result.iterations, target, false, false);
-              SolverBicgstab<TrilinosWrappers::MPI::Vector> bicgstab(
-                control, SolverBicgstab<TrilinosWrappers::MPI::Vector>::AdditionalData(false));
-              bool stopped = false;
+              bool          stopped = false;
               try
                 {
-                  run(bicgstab, control);
+                  run(control);
                 }
               catch (const SolverControl::NoConvergence &)
                 {
