@@ -228,7 +228,8 @@ namespace veisph
                         "which keeps the system as well conditioned as the rest of its spectrum and spreads the "
                         "incompatible part of the right-hand side evenly (3x fewer BiCGStab iterations than 'pin'); "
                         "'pin': one particle's pressure is fixed, which puts that part at the pinned particle "
-                        "(always used with AMG, whose coarse levels need a regular matrix). Either way the output pressure is zero at the particle with the smallest id.");
+                        "(always used with AMG, whose coarse levels need a regular matrix). Either way the output "
+                        "pressure is zero at the particle with the smallest id.");
     }
     prm.leave_subsection();
 

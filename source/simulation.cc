@@ -81,7 +81,8 @@ namespace veisph
     void advance();
     void write_statistics_row(const double wall);
     void write_output();
-    double compute_time_step() const;
+    /** The time step; @p cfl_bound returns its CFL limit (for 'Shifting/Diffusion = advective'). */
+    double compute_time_step(double &cfl_bound) const;
     void reflect_escapees(std::vector<Point2> &x) const;
     void correct_wall_mirrors(const double t);
     void update_polymer_stress(const double dt);
@@ -161,8 +162,6 @@ namespace veisph
 
     // per step results for statistics
     double       last_dt = 0;
-    /** The CFL bound of the last compute_time_step() (for 'Shifting/Diffusion = advective'). */
-    mutable double advective_dt = 0;
     PressureSolver::Result last_solve;
     double       max_shift = 0;
     unsigned int n_mirrors = 0;
@@ -398,7 +397,7 @@ namespace veisph
 
 
   double
-  Simulation::Implementation::compute_time_step() const
+  Simulation::Implementation::compute_time_step(double &cfl_bound) const
   {
     double umax = 0, fmax = 0;
     body_force->set_time(time);
@@ -423,8 +422,8 @@ namespace veisph
                        std::to_string(t.maximum_speed) + ", subsection Time) after step " + std::to_string(step) +
                        ", t = " + std::to_string(time) + ".");
     double      dt = std::min(t.maximum_time_step, t.viscous_coefficient * h * h / viscosity);
-    advective_dt   = t.cfl_coefficient * h / std::max(umax, 1e-10);
-    dt             = std::min(dt, advective_dt);
+    cfl_bound      = t.cfl_coefficient * h / std::max(umax, 1e-10);
+    dt             = std::min(dt, cfl_bound);
     if (fmax > 0)
       dt = std::min(dt, t.force_coefficient * std::sqrt(h / fmax));
     if (viscoelastic)
@@ -885,7 +884,8 @@ namespace veisph
   Simulation::Implementation::advance()
   {
     const unsigned int np      = layout.n_properties;
-    const double       dt      = compute_time_step();
+    double             cfl_bound;
+    const double       dt      = compute_time_step(cfl_bound);
     const double       support = kernel.support_radius();
     const double       t_new   = time + dt;
     last_dt                    = dt;
@@ -966,7 +966,7 @@ namespace veisph
           // most 1), so that the shifting per unit time does not grow where
           // the viscous or another limit makes the steps shorter
           const double D = s.coefficient * h * h *
-                           (s.diffusion == "advective" ? std::min(1.0, dt / advective_dt) : 1.0);
+                           (s.diffusion == "advective" ? std::min(1.0, dt / cfl_bound) : 1.0);
           const double limit = s.maximum_shift * h;
           const bool   four  = s.tensile_exponent == 4.0;
           for (unsigned int i = 0; i < n_local; ++i)
