@@ -16,6 +16,11 @@
 #include <algorithm>
 #include <array>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#  include <immintrin.h>
+#  define VEISPH_HAVE_AVX2_KERNEL 1
+#endif
+
 namespace veisph
 {
   using namespace dealii;
@@ -49,6 +54,85 @@ namespace veisph
     std::unique_ptr<Epetra_Import>   importer;
     std::unique_ptr<Epetra_Vector>   column;
   };
+
+
+
+  namespace
+  {
+#ifdef VEISPH_HAVE_AVX2_KERNEL
+    /** Four weights from @p w at @p k as doubles. */
+    __attribute__((target("avx2"))) inline __m256d
+    load_four(const double *w, const std::size_t k)
+    {
+      return _mm256_loadu_pd(w + k);
+    }
+
+    __attribute__((target("avx2"))) inline __m256d
+    load_four(const float *w, const std::size_t k)
+    {
+      return _mm256_cvtps_pd(_mm_loadu_ps(w + k));
+    }
+
+    /**
+     * x[nb[k]], ..., x[nb[k+3]]. The masked form with an explicit source:
+     * GCC 12's _mm256_i32gather_pd leaves it undefined and warns.
+     */
+    __attribute__((target("avx2"))) inline __m256d
+    gather_four(const double *x, const unsigned int *nb, const std::size_t k)
+    {
+      const __m128i index = _mm_loadu_si128(reinterpret_cast<const __m128i *>(nb + k));
+      return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), x, index, _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8);
+    }
+
+    /**
+     * The row sums of the pair loop, s_i = sum_k w_k x[nb_k], with AVX2
+     * gathers: per row two accumulators of four lanes over blocks of eight
+     * pairs, then one block of four, the lanes reduced pairwise and the rest
+     * of the row added in order. A fixed order per row, so the result does
+     * not depend on the partition (only on the row's pairs); it differs from
+     * the scalar order at round-off. store(i, s_i) is called for every row.
+     * 20% faster than the four interleaved scalar rows of
+     * interleaved_row_sums() (Taylor-Green, N = 1e4, doc/performance.md);
+     * AVX-512 gathers of eight gave nothing more.
+     */
+    template <typename Weight, typename Store>
+    __attribute__((target("avx2"))) void
+    gathered_row_sums(const std::size_t *start, const unsigned int n_rows, const Weight *w, const unsigned int *nb,
+                      const double *x, const Store &store)
+    {
+      for (unsigned int i = 0; i < n_rows; ++i)
+        {
+          std::size_t       k = start[i];
+          const std::size_t e = start[i + 1];
+          __m256d           a = _mm256_setzero_pd(), b = _mm256_setzero_pd();
+          for (; k + 8 <= e; k += 8)
+            {
+              a = _mm256_add_pd(a, _mm256_mul_pd(load_four(w, k), gather_four(x, nb, k)));
+              b = _mm256_add_pd(b, _mm256_mul_pd(load_four(w, k + 4), gather_four(x, nb, k + 4)));
+            }
+          if (k + 4 <= e)
+            {
+              a = _mm256_add_pd(a, _mm256_mul_pd(load_four(w, k), gather_four(x, nb, k)));
+              k += 4;
+            }
+          const __m256d ab   = _mm256_add_pd(a, b);
+          const __m128d half = _mm_add_pd(_mm256_castpd256_pd128(ab), _mm256_extractf128_pd(ab, 1));
+          double        sum  = _mm_cvtsd_f64(_mm_add_sd(half, _mm_unpackhi_pd(half, half)));
+          for (; k < e; ++k)
+            sum += static_cast<double>(w[k]) * x[nb[k]];
+          store(i, sum);
+        }
+    }
+
+    /** Whether this processor has AVX2 (checked once). */
+    bool
+    have_avx2()
+    {
+      static const bool have = __builtin_cpu_supports("avx2");
+      return have;
+    }
+#endif
+  } // namespace
 
 
 
@@ -157,12 +241,23 @@ namespace veisph
     const NeighbourList &            nl     = *d.nl;
     const unsigned int *             nb     = nl.neighbour.data();
     // one dispatch on the weights' storage precision, outside the pair loop
+    const auto store = [&](const unsigned int i, const double sum) {
+      y[d.local_row[i]] = (static_cast<int>(i) == d.pinned ? 0.0 : sum) + d.minus_sum[i] * x[i];
+    };
+    // the gathers take signed 32-bit indices
+    const bool gather_indices_fit = d.candidate_values.size() < (std::size_t(1) << 31);
     (stored_weights != nullptr ? *stored_weights : own_weights).visit([&](const auto *w) {
+#ifdef VEISPH_HAVE_AVX2_KERNEL
+      if (have_avx2() && gather_indices_fit)
+        {
+          gathered_row_sums(nl.start.data(), d.n_local, w, nb, x, store);
+          return;
+        }
+#endif
+      (void)gather_indices_fit;
       interleaved_row_sums(
         nl.start.data(), d.n_local, [&](const std::size_t k) { return static_cast<double>(w[k]) * x[nb[k]]; },
-        [&](const unsigned int i, const double sum) {
-          y[d.local_row[i]] = (static_cast<int>(i) == d.pinned ? 0.0 : sum) + d.minus_sum[i] * x[i];
-        });
+        store);
     });
   }
 

@@ -87,30 +87,46 @@ namespace veisph
       neighbour.reserve(wanted);
       dW.reserve(wanted);
     }
+    // Per particle, the candidates of the 5x5 bins within the support are
+    // first compacted without a branch (about half of them pass, so a
+    // branch on the distance would be mispredicted often), in scan order;
+    // then the kernel is evaluated for those only.
     for (unsigned int i = 0; i < n_local; ++i)
       {
         const Point2 &     xi = candidates.position[i];
         const unsigned int bx = bin_of[i] % nx;
         const unsigned int by = bin_of[i] / nx;
+        unsigned int       m  = 0;
         for (unsigned int yy = by - reach; yy <= by + reach; ++yy)
-          for (unsigned int xx = bx - reach; xx <= bx + reach; ++xx)
-            {
-              const unsigned int b = xx + nx * yy;
-              for (unsigned int e = bin_start[b]; e < bin_start[b + 1]; ++e)
-                {
-                  const unsigned int j   = bin_entries[e];
-                  const Vector2      rij = xi - candidates.position[j];
-                  const double       d2  = rij.norm_square();
-                  if (d2 <= s2 && d2 > 0)
-                    {
-                      const double dist = std::sqrt(d2);
-                      double       w, dw;
-                      kernel.value_and_derivative(dist, w, dw);
-                      neighbour.push_back(j);
-                      dW.push_back(volume * dw / dist);
-                    }
-                }
-            }
+          {
+            const unsigned int row   = nx * yy;
+            const unsigned int first = bin_start[row + bx - reach], last = bin_start[row + bx + reach + 1];
+            if (hit.size() < m + (last - first))
+              {
+                hit.resize(2 * (m + (last - first)));
+                hit_d2.resize(hit.size());
+              }
+            // the five bins of a row are contiguous in bin_entries
+            for (unsigned int e = first; e < last; ++e)
+              {
+                const unsigned int j   = bin_entries[e];
+                const Vector2      rij = xi - candidates.position[j];
+                const double       d2  = rij.norm_square();
+                hit[m]                 = j;
+                hit_d2[m]              = d2;
+                m += static_cast<unsigned int>((d2 <= s2) & (d2 > 0));
+              }
+          }
+        const std::size_t begin = neighbour.size();
+        neighbour.insert(neighbour.end(), hit.begin(), hit.begin() + m);
+        dW.resize(begin + m);
+        for (unsigned int q = 0; q < m; ++q)
+          {
+            const double dist = std::sqrt(hit_d2[q]);
+            double       w, dw;
+            kernel.value_and_derivative(dist, w, dw);
+            dW.set(begin + q, volume * dw / dist);
+          }
         start[i + 1] = neighbour.size();
       }
     // Release only a large excess (the first build's estimate): a shrink

@@ -112,6 +112,9 @@ namespace veisph
     std::vector<unsigned int> bin_start;
     std::vector<unsigned int> bin_entries;
     std::vector<unsigned int> fill;
+    /** One particle's candidates within the support and their squared distances (build() scratch). */
+    std::vector<unsigned int> hit;
+    std::vector<double>       hit_d2;
   };
 } // namespace veisph
 
