@@ -3,12 +3,14 @@
 #
 # Check that veisph rejects a bad input cleanly.
 #
-# Usage: check_rejected.sh BINARY NRANKS CASE EXPECTFILE
+# Usage: check_rejected.sh BINARY NRANKS CASE EXPECTFILE [ARGS...]
 #
 #   CASE is a .prm file, or one of the special values
 #     @missing  run veisph on a case file that does not exist
 #     @option   run veisph with an unknown command-line option
 #   EXPECTFILE holds one line: a fixed substring the error output must contain.
+#   ARGS (e.g. --set "Physics/Conformation formulation=plain") go to veisph
+#   after the case file.
 #
 # Runs "mpirun --allow-run-as-root --oversubscribe -np NRANKS BINARY ARGS" under
 # "timeout 60" (or $VEISPH_TEST_TIMEOUT seconds) in a fresh temporary working directory (a .prm case is copied
@@ -23,8 +25,8 @@
 
 set -u
 
-if [ $# -ne 4 ]; then
-  echo "usage: $0 BINARY NRANKS CASE.prm|@missing|@option EXPECTFILE" >&2
+if [ $# -lt 4 ]; then
+  echo "usage: $0 BINARY NRANKS CASE.prm|@missing|@option EXPECTFILE [ARGS...]" >&2
   exit 2
 fi
 
@@ -32,6 +34,7 @@ binary=$1
 nranks=$2
 case_arg=$3
 expect_file=$4
+shift 4
 
 fail() {
   echo "FAILED: $*"
@@ -65,6 +68,7 @@ case "$case_arg" in
     args=("$name")
     ;;
 esac
+args+=("$@")
 
 command=(timeout -k 10 "${VEISPH_TEST_TIMEOUT:-60}" mpirun --allow-run-as-root --oversubscribe -np "$nranks" "$binary" "${args[@]}")
 echo "running in $workdir:"
@@ -85,7 +89,7 @@ cat "$workdir/.log"
 echo "-------------------------------------------------------------------"
 
 if [ $rc -eq 124 ] || [ $rc -eq 137 ]; then
-  fail "the run timed out after 60 s (exit code $rc): a hang instead of a clean rejection"
+  fail "the run timed out after ${VEISPH_TEST_TIMEOUT:-60} s (exit code $rc): a hang instead of a clean rejection"
 fi
 if [ $rc -eq 0 ]; then
   fail "the run succeeded (exit code 0): the bad input was not rejected"
