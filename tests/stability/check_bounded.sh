@@ -3,7 +3,7 @@
 #
 # Check that a viscoelastic run stays bounded: it must finish (exit code 0) at
 # its end time, and its statistics table (statistics.csv, one row per step)
-# must keep, in every row,
+# must keep, in every row after step 0,
 #   min eigenvalue of A  >= MIN_EIG,
 #   max tr A             <= MAX_TRACE,
 #   max |u|              <= MAX_SPEED,
@@ -61,7 +61,11 @@ echo "--------------------------------------------------------------------------
 /usr/bin/python3 - "$workdir/run/statistics.csv" "$end_time" "${bounds[@]}" << 'EOF'
 import csv, sys
 path, end_time, min_eig, max_trace, max_speed, t_from, ke_lo, ke_hi = sys.argv[1], *map(float, sys.argv[2:])
-rows = list(csv.DictReader(open(path)))
+# the row of step 0 is the initial state, before any statistics are computed
+rows = [r for r in csv.DictReader(open(path)) if int(r["step"]) > 0]
+if not rows:
+    print("FAILED: no steps in", path)
+    sys.exit(1)
 def col(name, rs=rows):
     return [float(r[name]) for r in rs]
 late = [r for r in rows if float(r["time"]) >= t_from]
