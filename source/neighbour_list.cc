@@ -11,7 +11,8 @@
 namespace veisph
 {
   void
-  NeighbourList::build(const CandidateSet &candidates, const Kernel &kernel, const double volume)
+  NeighbourList::build(const CandidateSet &candidates, const Kernel &kernel, const double volume,
+                       ConcentrationGradient *concentration_gradient)
   {
     const unsigned int n_local = candidates.n_local;
     const double       support = kernel.support_radius();
@@ -21,6 +22,8 @@ namespace veisph
     position = &candidates.position;
     this->kernel = std::make_unique<Kernel>(kernel);
     start.assign(n_local + 1, 0);
+    if (concentration_gradient != nullptr)
+      concentration_gradient->value.assign(n_local, Vector2());
     neighbour.clear();
     dW.clear();
     if (n_local == 0)
@@ -120,12 +123,31 @@ namespace veisph
         const std::size_t begin = neighbour.size();
         neighbour.insert(neighbour.end(), hit.begin(), hit.begin() + m);
         dW.resize(begin + m);
-        for (unsigned int q = 0; q < m; ++q)
+        if (concentration_gradient == nullptr)
+          for (unsigned int q = 0; q < m; ++q)
+            {
+              const double dist = std::sqrt(hit_d2[q]);
+              double       w, dw;
+              kernel.value_and_derivative(dist, w, dw);
+              dW.set(begin + q, volume * dw / dist);
+            }
+        else
           {
-            const double dist = std::sqrt(hit_d2[q]);
-            double       w, dw;
-            kernel.value_and_derivative(dist, w, dw);
-            dW.set(begin + q, volume * dw / dist);
+            const ConcentrationGradient &c    = *concentration_gradient;
+            const bool                   four = c.tensile_exponent == 4.0;
+            Vector2                      gc;
+            for (unsigned int q = 0; q < m; ++q)
+              {
+                const double dist = std::sqrt(hit_d2[q]);
+                double       w, dw;
+                kernel.value_and_derivative(dist, w, dw);
+                dW.set(begin + q, volume * dw / dist);
+                const Vector2 r  = xi - candidates.position[hit[q]];
+                const double  s  = w / c.reference_value;
+                const double  sn = four ? (s * s) * (s * s) : std::pow(s, c.tensile_exponent);
+                gc += (1.0 + c.tensile_coefficient * sn) * (dW[begin + q] * r);
+              }
+            concentration_gradient->value[i] = gc;
           }
         start[i + 1] = neighbour.size();
       }

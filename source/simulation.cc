@@ -174,10 +174,14 @@ namespace veisph
     std::vector<Vector2> component_gradient;
     std::vector<Matrix2> field_real, field_cand;
     std::vector<SymmetricMatrix2> field_shifted;
+    /** dt kappa lap f of every owned particle ('Conformation diffusivity'). */
+    std::vector<SymmetricMatrix2> field_diffusion;
     bool                 extrapolate_stress = false;
     unsigned int         stress_gradient_offset = 0;
     std::vector<double>  div_u, pressure, p_cand, ghost_buffer;
     std::vector<Point2>  x_old;
+    /** grad C of the shifting (tensile-corrected), formed by NeighbourList::build(). */
+    ConcentrationGradient concentration_gradient;
 
     std::ofstream                             statistics;
     std::ofstream                             errors;
@@ -535,6 +539,38 @@ namespace veisph
       return A;
     };
     const bool ale = phys.ale_conformation_correction && parameters.shifting.enable;
+    // artificial diffusion kappa lap f of the field, explicit (from the step's start values)
+    const bool diffuse = phys.conformation_diffusivity > 0;
+    if (diffuse)
+      {
+        field_real.resize(n_real);
+        for (unsigned int i = 0; i < n_real; ++i)
+          {
+            const SymmetricMatrix2 A = conformation_at(i);
+            const SymmetricMatrix2 f = log_form ? conformation::log(A) : A;
+            for (unsigned int r = 0; r < dim; ++r)
+              for (unsigned int c = 0; c < dim; ++c)
+                field_real[i][r][c] = f[r][c];
+          }
+        candidates.expand_tensor_reflected(field_real, field_cand);
+        field_diffusion.assign(n_local, SymmetricMatrix2());
+        const double eta2 = parameters.discretisation.morris_regulariser * h * h;
+        for (unsigned int i = 0; i < n_local; ++i)
+          {
+            SymmetricMatrix2 sum;
+            for (std::size_t k = neighbours.start[i]; k < neighbours.start[i + 1]; ++k)
+              {
+                // Morris: lap f_i = sum_j 2 V W'(r)/r r^2/(r^2 + eta^2) (f_i - f_j)
+                const double r2 = neighbours.offset(i, k).norm_square();
+                const double w  = -2.0 * neighbours.dW[k] * r2 / (r2 + eta2);
+                const auto & fj = field_cand[neighbours.neighbour[k]];
+                sum[0][0] += w * (fj[0][0] - field_real[i][0][0]);
+                sum[0][1] += w * (fj[0][1] - field_real[i][0][1]);
+                sum[1][1] += w * (fj[1][1] - field_real[i][1][1]);
+              }
+            field_diffusion[i] = phys.conformation_diffusivity * dt * sum;
+          }
+      }
     if (ale)
       {
         // field_shifted: the owned particles' f + grad f . dr, the start of their update
@@ -572,10 +608,16 @@ namespace veisph
           {
             SymmetricMatrix2 Psi = ale ? field_shifted[i] : conformation::log(A);
             conformation::advance_log_conformation(Psi, grad_u[i], model, Wi, dt);
+            if (diffuse)
+              Psi += field_diffusion[i];
             A = conformation::exp(Psi);
           }
         else
-          conformation::advance_conformation(A, grad_u[i], model, Wi, dt);
+          {
+            conformation::advance_conformation(A, grad_u[i], model, Wi, dt);
+            if (diffuse)
+              A += field_diffusion[i];
+          }
         const double tr   = trace(A);
         const double lmin = conformation::min_eigenvalue(A);
         if (!(std::isfinite(tr) && std::isfinite(lmin) && lmin > 0 && tr < 1e12))
@@ -938,7 +980,14 @@ namespace veisph
     }
     {
       TimerOutput::Scope scope(*timer, "neighbour lists");
-      neighbours.build(candidates, kernel, volume);
+      // the shifting's concentration gradient is formed with the pairs
+      if (parameters.shifting.enable)
+        {
+          concentration_gradient.tensile_coefficient = parameters.shifting.tensile_coefficient;
+          concentration_gradient.tensile_exponent    = parameters.shifting.tensile_exponent;
+          concentration_gradient.reference_value     = kernel.value(dx);
+        }
+      neighbours.build(candidates, kernel, volume, parameters.shifting.enable ? &concentration_gradient : nullptr);
     }
     {
       TimerOutput::Scope scope(*timer, "corrections");
@@ -962,25 +1011,16 @@ namespace veisph
       if (parameters.shifting.enable)
         {
           const auto & s    = parameters.shifting;
-          const double W_dx = kernel.value(dx);
           // 'advective': the shift per step in proportion to dt / dt_CFL (at
           // most 1), so that the shifting per unit time does not grow where
           // the viscous or another limit makes the steps shorter
           const double D = s.coefficient * h * h *
                            (s.diffusion == "advective" ? std::min(1.0, dt / cfl_bound) : 1.0);
           const double limit = s.maximum_shift * h;
-          const bool   four  = s.tensile_exponent == 4.0;
           for (unsigned int i = 0; i < n_local; ++i)
             {
-              Vector2 gc;
-              for (std::size_t k = neighbours.start[i]; k < neighbours.start[i + 1]; ++k)
-                {
-                  const Vector2 r  = neighbours.offset(i, k);
-                  const double  q  = neighbours.kernel_value(r) / W_dx;
-                  const double  qn = four ? (q * q) * (q * q) : std::pow(q, s.tensile_exponent);
-                  gc += (1.0 + s.tensile_coefficient * qn) * (neighbours.dW[k] * r);
-                }
-              Vector2      dr  = -D * gc;
+              // grad C, formed by the neighbour search
+              Vector2      dr  = -D * concentration_gradient.value[i];
               const double len = dr.norm();
               if (len > limit)
                 dr *= limit / len;

@@ -34,15 +34,39 @@ namespace veisph
    * the weights in single precision (set_single_precision()); storage is
    * kept between steps.
    */
+  /**
+   * An optional by-product of NeighbourList::build(): the particle-concentration
+   * gradient of Fickian shifting with the tensile correction (Lind et al. 2012),
+   * grad C_i = sum_j (1 + R (W_ij / W_ref)^n) V grad W_ij, formed while the
+   * kernel is evaluated for the pairs anyway (a separate pair loop would
+   * evaluate it again). V grad W_ij is taken as stored (dW, so in single
+   * precision if the weights are).
+   */
+  struct ConcentrationGradient
+  {
+    /** R. */
+    double               tensile_coefficient = 0;
+    /** n; 4 is evaluated as (q^2)^2, others with std::pow. */
+    double               tensile_exponent = 4;
+    /** W_ref = W(dx). */
+    double               reference_value = 1;
+    /** grad C of every owned particle (output). */
+    std::vector<Vector2> value;
+  };
+
+
+
   class NeighbourList
   {
   public:
     /**
      * Build from @p candidates: pairs (i, j) with i < n_local, j != i and
-     * 0 < |x_i - x_j| <= support.
+     * 0 < |x_i - x_j| <= support; with @p concentration_gradient, also
+     * form its value for every owned particle.
      */
     void
-    build(const CandidateSet &candidates, const Kernel &kernel, const double volume);
+    build(const CandidateSet &candidates, const Kernel &kernel, const double volume,
+          ConcentrationGradient *concentration_gradient = nullptr);
 
     /** Store dW and L in single precision (see PairWeights); drops the list. */
     void
