@@ -169,6 +169,10 @@ namespace veisph
                         "momentum equation (the reference code has it disabled). It corrects the velocity for the "
                         "shifting displacement: Taylor-Green KE-rate error +1.79% instead of +2.29% at dx = 1/50, "
                         "plane Couette late-time error 6e-7 instead of 6e-5 (doc/benchmarks.md).");
+      prm.declare_entry("Conformation diffusivity", "0", Patterns::Double(0),
+                        "Artificial diffusivity kappa of the conformation equation (of Psi = log A with the log "
+                        "formulation): + kappa lap Psi, explicit, with Morris weights and the mirrors' reflected "
+                        "tensors (Sureshkumar & Beris 1995). 0 (the default) leaves the model unchanged.");
       prm.declare_entry("ALE conformation correction", "false", Patterns::Bool(),
                         "Include the shifting correction u_s . grad Psi of the conformation equation (of grad A "
                         "with the plain formulation): the conformation is carried to the shifted position (the "
@@ -370,6 +374,7 @@ namespace veisph
     physics.body_force        = prm.get("Body force");
     physics.ale_correction    = prm.get_bool("ALE velocity correction");
     physics.ale_conformation_correction = prm.get_bool("ALE conformation correction");
+    physics.conformation_diffusivity    = prm.get_double("Conformation diffusivity");
     prm.leave_subsection();
     require_positive(physics.prandtl_number, source, "Physics", "Prandtl number");
     require_positive(physics.rayleigh_number, source, "Physics", "Rayleigh number");
@@ -390,6 +395,8 @@ namespace veisph
       }
     else if (physics.evss_alpha > 0)
       input_error(source, "Physics", "EVSS alpha", "applies to viscoelastic models only; set it to 0");
+    else if (physics.conformation_diffusivity > 0)
+      input_error(source, "Physics", "Conformation diffusivity", "applies to viscoelastic models only; set it to 0");
 
     prm.enter_subsection("Initial conditions");
     initial_conditions.velocity     = prm.get("Velocity");

@@ -68,6 +68,8 @@ namespace veisph
       std::string body_force        = "0; 0";
       bool        ale_correction    = true;
       bool        ale_conformation_correction = false;
+      /** kappa of + kappa lap Psi (or lap A) in the conformation equation. */
+      double      conformation_diffusivity = 0;
 
       /** Re = sqrt(Ra/Pr). */
       double
