@@ -541,8 +541,9 @@ namespace veisph
     const bool ale = phys.ale_conformation_correction && parameters.shifting.enable;
     // artificial diffusion kappa lap f of the field, explicit (from the step's start values)
     const bool diffuse = phys.conformation_diffusivity > 0;
-    if (diffuse)
+    if (ale || diffuse)
       {
+        // the field f (Psi or A) of the real particles, and its images on all candidates
         field_real.resize(n_real);
         for (unsigned int i = 0; i < n_real; ++i)
           {
@@ -553,6 +554,9 @@ namespace veisph
                 field_real[i][r][c] = f[r][c];
           }
         candidates.expand_tensor_reflected(field_real, field_cand);
+      }
+    if (diffuse)
+      {
         field_diffusion.assign(n_local, SymmetricMatrix2());
         const double eta2 = parameters.discretisation.morris_regulariser * h * h;
         for (unsigned int i = 0; i < n_local; ++i)
@@ -574,19 +578,11 @@ namespace veisph
     if (ale)
       {
         // field_shifted: the owned particles' f + grad f . dr, the start of their update
-        field_real.resize(n_real);
         field_shifted.resize(n_local);
-        for (unsigned int i = 0; i < n_real; ++i)
-          {
-            const SymmetricMatrix2 A = conformation_at(i);
-            const SymmetricMatrix2 f = log_form ? conformation::log(A) : A;
-            if (i < n_local)
-              field_shifted[i] = f;
-            for (unsigned int r = 0; r < dim; ++r)
-              for (unsigned int c = 0; c < dim; ++c)
-                field_real[i][r][c] = f[r][c];
-          }
-        candidates.expand_tensor_reflected(field_real, field_cand);
+        for (unsigned int i = 0; i < n_local; ++i)
+          for (unsigned int r = 0; r < dim; ++r)
+            for (unsigned int c = r; c < dim; ++c)
+              field_shifted[i][r][c] = field_real[i][r][c];
         component_values.resize(candidates.size());
         for (unsigned int q = 0; q < 3; ++q) // xx, xy, yy
           {
