@@ -171,8 +171,10 @@ namespace veisph
                         "plane Couette late-time error 6e-7 instead of 6e-5 (doc/benchmarks.md).");
       prm.declare_entry("Conformation diffusivity", "0", Patterns::Double(0),
                         "Artificial diffusivity kappa of the conformation equation (of Psi = log A with the log "
-                        "formulation): + kappa lap Psi, explicit, with Morris weights and the mirrors' reflected "
-                        "tensors (Sureshkumar & Beris 1995). 0 (the default) leaves the model unchanged.");
+                        "formulation, of A with the plain one): + kappa lap Psi, explicit, with Morris weights; "
+                        "mirrors and images copy their source (zero normal gradient at walls). A stabilisation "
+                        "(Sureshkumar & Beris 1995) that changes the solution: 0 (the default) leaves the model "
+                        "unchanged; doc/benchmarks.md measures its cost in the Oldroyd-B start-up.");
       prm.declare_entry("ALE conformation correction", "false", Patterns::Bool(),
                         "Include the shifting correction u_s . grad Psi of the conformation equation (of grad A "
                         "with the plain formulation): the conformation is carried to the shifted position (the "

@@ -174,6 +174,8 @@ namespace veisph
     std::vector<Vector2> component_gradient;
     std::vector<Matrix2> field_real, field_cand;
     std::vector<SymmetricMatrix2> field_shifted;
+    /** The field copied to every candidate (the diffusion's images). */
+    std::vector<Matrix2>          field_images;
     /** dt kappa lap f of every owned particle ('Conformation diffusivity'). */
     std::vector<SymmetricMatrix2> field_diffusion;
     bool                 extrapolate_stress = false;
@@ -557,6 +559,14 @@ namespace veisph
       }
     if (diffuse)
       {
+        // the images copy their source's field: a zero normal gradient at
+        // walls. (The reflected images of field_cand would make the
+        // diffusion pull the odd components, the wall shear stress, to zero
+        // at the wall: Oldroyd-B Poiseuille's mean error 5e-3 -> 0.6 at
+        // kappa = 1e-3.)
+        field_images.resize(candidates.size());
+        for (unsigned int c = 0; c < candidates.size(); ++c)
+          field_images[c] = field_real[candidates.source[c]];
         field_diffusion.assign(n_local, SymmetricMatrix2());
         const double eta2 = parameters.discretisation.morris_regulariser * h * h;
         for (unsigned int i = 0; i < n_local; ++i)
@@ -567,7 +577,7 @@ namespace veisph
                 // Morris: lap f_i = sum_j 2 V W'(r)/r r^2/(r^2 + eta^2) (f_i - f_j)
                 const double r2 = neighbours.offset(i, k).norm_square();
                 const double w  = -2.0 * neighbours.dW[k] * r2 / (r2 + eta2);
-                const auto & fj = field_cand[neighbours.neighbour[k]];
+                const auto & fj = field_images[neighbours.neighbour[k]];
                 sum[0][0] += w * (fj[0][0] - field_real[i][0][0]);
                 sum[0][1] += w * (fj[0][1] - field_real[i][0][1]);
                 sum[1][1] += w * (fj[1][1] - field_real[i][1][1]);
