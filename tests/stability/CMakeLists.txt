@@ -13,21 +13,20 @@ FOREACH(_ranks 1 2)
 ENDFOREACH()
 
 # The contrast of issue 4 in the shipped lid-driven cavity (prm/lid_driven_cavity.prm: Oldroyd-B,
-# beta = 0.5, Wi = 1, dx = 1/30, to t = 20), one rank: the plain formulation fails and is reported
-# (measured: t = 18.15 and, after a round-off-level change of the PPE product, t = 14.68), and the
-# log formulation runs to t = 20 in a statistically steady state. Bounds of the log run, against
-# what two builds measured (doc/benchmarks.md, session 6): min eigenvalue of A >= 0.1 (0.167),
-# max tr A <= 300 (197, 204), max |u| <= 2 (1.41; the plain run reached 16 before it failed), and
-# from t = 10 on the kinetic energy in [0.0075, 0.0135] (0.0095-0.0110, 0.0092-0.0118). It holds at
-# this resolution only: at dx = 1/20 the log run blows up too (doc/cases.md). About 3.5 minutes
-# each on an idle core: labelled slow.
+# beta = 0.5, Wi = 1, dx = 1/30, conformation diffusivity 1e-3, to t = 20), one rank: the plain
+# formulation loses positive definiteness and is reported (measured: t = 13.78), and the log
+# formulation reaches a steady state. Bounds of the log run against what was measured
+# (doc/benchmarks.md, session 6): min eigenvalue of A >= 0.1 (0.186), max tr A <= 100 (70.2),
+# max |u| <= 1, the lid's speed (0.867; the plain run reached 358 before it failed), and from
+# t = 10 on the kinetic energy in [0.0105, 0.0122] (0.01121-0.01153). About 3.5 and 2.5 minutes
+# on an idle core: labelled slow.
 ADD_TEST(NAME stability/cavity_plain_fails
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../bad_input/check_rejected.sh $<TARGET_FILE:veisph> 1
           ${CMAKE_SOURCE_DIR}/prm/lid_driven_cavity.prm ${CMAKE_CURRENT_SOURCE_DIR}/plain_conformation_fails.expect
           --set "Physics/Conformation formulation=plain" --set "Output/Write particles=false")
 ADD_TEST(NAME stability/cavity_log_bounded
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bounded.sh $<TARGET_FILE:veisph> 1
-          ${CMAKE_SOURCE_DIR}/prm/lid_driven_cavity.prm 20 0.1 300 2 10 0.0075 0.0135
+          ${CMAKE_SOURCE_DIR}/prm/lid_driven_cavity.prm 20 0.1 100 1 10 0.0105 0.0122
           --set "Output/Write particles=false")
 SET_TESTS_PROPERTIES(stability/cavity_plain_fails stability/cavity_log_bounded PROPERTIES
                      LABELS "stability;slow" TIMEOUT 1500 ENVIRONMENT "VEISPH_TEST_TIMEOUT=1400")
