@@ -275,6 +275,17 @@ namespace veisph
 
 
 
+  void
+  MatrixFreeLaplacian::inverse_diagonal_in_vector_order(std::vector<double> &values) const
+  {
+    const Implementation &d = *impl;
+    values.resize(d.n_local);
+    for (unsigned int i = 0; i < d.n_local; ++i)
+      values[d.local_row[i]] = d.inverse_diagonal[i];
+  }
+
+
+
   double
   MatrixFreeLaplacian::diagonal_sum() const
   {

@@ -14,6 +14,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <veisph/interleaved_row_sums.h>
+#include <veisph/jacobi_cg.h>
 #include <veisph/matrix_free_laplacian.h>
 #include <veisph/pressure_solver.h>
 
@@ -457,6 +458,14 @@ namespace veisph
                   d.amg_fresh_iterations = control.last_step();
                 else if (control.last_step() > std::max(2 * d.amg_fresh_iterations, d.amg_fresh_iterations + 10))
                   d.amg_stale = true;
+              }
+            else if (d.parameters.matrix_free && d.parameters.method == "cg")
+              {
+                // fused vector operations (jacobi_cg.h); the same iteration as SolverCG
+                const JacobiCgResult cg = jacobi_cg(d.matrix_free_operator, fix_mean ? sigma : 0.0, n_global,
+                                                    d.solution, d.rhs, target, control.max_steps(), d.communicator);
+                if (control.check(cg.iterations, cg.residual) != SolverControl::success)
+                  throw SolverControl::NoConvergence(cg.iterations, cg.residual);
               }
             else if (d.parameters.matrix_free)
               solve(matrix_free_jacobi);

@@ -75,6 +75,10 @@ namespace veisph
     void
     apply_jacobi(dealii::TrilinosWrappers::MPI::Vector &dst, const dealii::TrilinosWrappers::MPI::Vector &src) const;
 
+    /** 1 / diagonal of the owned rows, indexed as the solver vectors' local entries. */
+    void
+    inverse_diagonal_in_vector_order(std::vector<double> &values) const;
+
     /** Sum of the diagonal entries of the owned rows. */
     double
     diagonal_sum() const;
