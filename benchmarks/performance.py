@@ -66,6 +66,15 @@ TG_DX = 1.0 / 32
 CHANNEL_DX = 1.0 / 30
 
 
+
+def with_preconditioner(sets, preconditioner):
+    """A copy of sets with this PPE preconditioner; AMG runs BiCGStab (the shipped Taylor-Green
+    and Poiseuille cases use CG, which veisph implements with Jacobi only)."""
+    sets = dict(sets, **{"Pressure solver/Preconditioner": preconditioner})
+    if preconditioner == "amg":
+        sets["Pressure solver/Method"] = "bicgstab"
+    return sets
+
 def geometry_sets(case, size):
     """--set entries for the size-series member 'size' (box side L or channel length Lx)."""
     if case == "tg":
@@ -176,7 +185,7 @@ def plan(args):
             sets = geometry_sets(case, size)
             sets.update(SOLVER_SETS)
             sets["Time/Maximum steps"] = steps_for(n, args.quick)
-            amg = dict(sets, **{"Pressure solver/Preconditioner": "amg"})
+            amg = with_preconditioner(sets, "amg")
             # Jacobi in a long channel needs thousands of iterations (3307 and
             # 1528 in the first two steps at Lx = 111, 140 s per step): the
             # channels at N >= 1e5 run with AMG only (1 and 2 ranks), the
@@ -195,7 +204,7 @@ def plan(args):
             sets = geometry_sets(case, size)
             sets.update(SOLVER_SETS)
             sets["Time/Maximum steps"] = steps_for(1e5, False)
-            sets["Pressure solver/Preconditioner"] = preconditioner
+            sets = with_preconditioner(sets, preconditioner)
             suffix = "-amg" if preconditioner == "amg" else ""
             runs.append((case, sets, 2, f"{case}-size-{size}{suffix}", args.big_repeats))
     # resolution series on the unit domain: PPE iterations against N
@@ -208,9 +217,9 @@ def plan(args):
             n = expected_particles(case, 1, dx)
             for preconditioner in ("jacobi", "amg"):
                 sets = {"Discretisation/Particle spacing": dx,
-                        "Time/Maximum steps": steps_for(n, args.quick),
-                        "Pressure solver/Preconditioner": preconditioner}
+                        "Time/Maximum steps": steps_for(n, args.quick)}
                 sets.update(SOLVER_SETS)
+                sets = with_preconditioner(sets, preconditioner)
                 label = f"{case}-dx-{inverse_dx}" + ("-amg" if preconditioner == "amg" else "")
                 runs.append((case, sets, 1, label, 1))
     return runs
