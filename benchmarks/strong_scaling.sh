@@ -16,6 +16,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 out=${VEISPH_SCALING_DIR:-$root/benchmarks/runs/strong_scaling}
 mkdir -p "$out"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# the shipped case uses CG, which veisph implements with Jacobi only
+method=()
+[ "$prec" = amg ] && method=(--set "Pressure solver/Method=bicgstab")
 for rep in $(seq 1 "$reps"); do
   for np in 1 2; do
     d=$out/L${L}_${prec}_np${np}_r${rep}
@@ -23,7 +26,7 @@ for rep in $(seq 1 "$reps"); do
       --set "Discretisation/Particle spacing=$dx" --set "Geometry/Nodes=0,0 ; $L,0 ; $L,$L ; 0,$L" \
       --set "Time/Maximum steps=$steps" --set "Output/Write particles=false" \
       --set "Output/Reference solution=none" --set "Pressure solver/Preconditioner=$prec" \
-      --set "Output/Directory=$d" >"$d.log" 2>&1
+      "${method[@]}" --set "Output/Directory=$d" >"$d.log" 2>&1
     /usr/bin/python3 - "$d" <<'PY'
 import csv, sys
 d = sys.argv[1]
