@@ -319,13 +319,20 @@ namespace veisph
               pinned_local = i;
           d.matrix_free_operator.reinit(nl, weights, candidates, rows, offset, pinned_local, d.rhs);
           if (!use_matrix)
-            for (unsigned int i = 0; i < n_local; ++i)
-              {
-                double rhs_i = b[i];
-                for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
-                  rhs_i -= d.matrix_free_operator.weight(k) * candidates.pressure_offset[nl.neighbour[k]];
-                d.rhs_values[i] = static_cast<int>(i) == pinned_local ? 0.0 : rhs_i;
-              }
+            {
+              // the mirrors' pressure offsets (none in a periodic box: skip the pair loop)
+              const bool any_offset =
+                std::any_of(candidates.pressure_offset.begin(), candidates.pressure_offset.end(),
+                            [](const double offset) { return offset != 0; });
+              for (unsigned int i = 0; i < n_local; ++i)
+                {
+                  double rhs_i = b[i];
+                  if (any_offset)
+                    for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+                      rhs_i -= d.matrix_free_operator.weight(k) * candidates.pressure_offset[nl.neighbour[k]];
+                  d.rhs_values[i] = static_cast<int>(i) == pinned_local ? 0.0 : rhs_i;
+                }
+            }
         }
 
       // Without a Dirichlet part the system is singular with the constants as

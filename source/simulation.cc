@@ -545,7 +545,8 @@ namespace veisph
     const bool diffuse = phys.conformation_diffusivity > 0;
     if (ale || diffuse)
       {
-        // the field f (Psi or A) of the real particles, and its images on all candidates
+        // the field f (Psi or A) of the real particles (and, for the ALE
+        // correction, its reflected images on all candidates)
         field_real.resize(n_real);
         for (unsigned int i = 0; i < n_real; ++i)
           {
@@ -555,7 +556,8 @@ namespace veisph
               for (unsigned int c = 0; c < dim; ++c)
                 field_real[i][r][c] = f[r][c];
           }
-        candidates.expand_tensor_reflected(field_real, field_cand);
+        if (ale)
+          candidates.expand_tensor_reflected(field_real, field_cand);
       }
     if (diffuse)
       {
