@@ -26,17 +26,41 @@ namespace veisph
     }
   } // namespace
 
+  struct JacobiCg::Scratch
+  {
+    TrilinosWrappers::MPI::Vector r, p, q;
+    std::vector<double>           z, inverse_diagonal;
+  };
+
+
+
+  JacobiCg::JacobiCg()
+    : scratch(std::make_unique<Scratch>())
+  {}
+
+
+
+  JacobiCg::~JacobiCg() = default;
+
+
+
   JacobiCgResult
-  jacobi_cg(const MatrixFreeLaplacian &op, const double sigma, const unsigned int n_global_rows,
-            TrilinosWrappers::MPI::Vector &x, const TrilinosWrappers::MPI::Vector &b, const double target,
-            const unsigned int maximum_iterations, const MPI_Comm communicator)
+  JacobiCg::solve(const MatrixFreeLaplacian &op, const double sigma, const unsigned int n_global_rows,
+                  TrilinosWrappers::MPI::Vector &x, const TrilinosWrappers::MPI::Vector &b, const double target,
+                  const unsigned int maximum_iterations, const MPI_Comm communicator)
   {
     JacobiCgResult     result;
     const unsigned int n = x.locally_owned_size();
-    std::vector<double> inverse_diagonal;
-    op.inverse_diagonal_in_vector_order(inverse_diagonal);
-    TrilinosWrappers::MPI::Vector r(b), p(b), q(b);
-    std::vector<double>           z(n);
+    Scratch &          w = *scratch;
+    op.inverse_diagonal_in_vector_order(w.inverse_diagonal);
+    // the work vectors on b's partition (reallocated only when it changes)
+    for (TrilinosWrappers::MPI::Vector *v : {&w.r, &w.p, &w.q})
+      if (!v->trilinos_vector().Map().SameAs(b.trilinos_vector().Map()))
+        v->reinit(b, true);
+    w.z.resize(n);
+    const std::vector<double> &inverse_diagonal = w.inverse_diagonal;
+    std::vector<double> &      z                = w.z;
+    TrilinosWrappers::MPI::Vector &r = w.r, &p = w.p, &q = w.q;
     double *const                 xv = x.begin();
     double *const                 rv = r.begin();
     double *const                 pv = p.begin();

@@ -95,6 +95,8 @@ namespace veisph
     TrilinosWrappers::SparseMatrix   matrix;
     InterleavedRowOperator           matrix_operator;
     MatrixFreeLaplacian              matrix_free_operator;
+    /** CG for the matrix-free operator with Jacobi ('Method = cg'). */
+    JacobiCg                         jacobi_cg;
     /** The owned rows of the current partition. */
     IndexSet                         owned;
     TrilinosWrappers::MPI::Vector    solution, rhs, residual;
@@ -469,8 +471,9 @@ namespace veisph
             else if (d.parameters.matrix_free && d.parameters.method == "cg")
               {
                 // fused vector operations (jacobi_cg.h); the same iteration as SolverCG
-                const JacobiCgResult cg = jacobi_cg(d.matrix_free_operator, fix_mean ? sigma : 0.0, n_global,
-                                                    d.solution, d.rhs, target, control.max_steps(), d.communicator);
+                const JacobiCgResult cg = d.jacobi_cg.solve(d.matrix_free_operator, fix_mean ? sigma : 0.0, n_global,
+                                                            d.solution, d.rhs, target, control.max_steps(),
+                                                            d.communicator);
                 if (control.check(cg.iterations, cg.residual) != SolverControl::success)
                   throw SolverControl::NoConvergence(cg.iterations, cg.residual);
               }

@@ -6,34 +6,15 @@
 
 #include <deal.II/base/mpi.h>
 
-#include <vector>
+#include <veisph/trilinos_forward.h>
 
-namespace dealii
-{
-  namespace TrilinosWrappers
-  {
-    namespace MPI
-    {
-      class Vector;
-    }
-  } // namespace TrilinosWrappers
-} // namespace dealii
+#include <memory>
 
 namespace veisph
 {
   class MatrixFreeLaplacian;
 
-  /**
-   * Conjugate gradients with point Jacobi for the matrix-free PPE operator
-   * A (+ sigma 1 mean(.) when @p sigma is not zero, the 'mean' null-space
-   * treatment), with the vector operations of one iteration fused into two
-   * passes over the owned rows and two reductions: after the product,
-   * p.Ap and sum(p) together; after the update x += alpha p, r -= alpha q,
-   * z = D^-1 r, the sums r.z and r.r together. deal.II's SolverCG makes
-   * seven passes and four reductions for the same iteration. It stops when
-   * |r| <= @p target (r the recursively updated residual, as deal.II's
-   * SolverCG) or after @p maximum_iterations.
-   */
+  /** What JacobiCg::solve() did. */
   struct JacobiCgResult
   {
     unsigned int iterations = 0;
@@ -42,10 +23,33 @@ namespace veisph
     bool         converged = false;
   };
 
-  JacobiCgResult
-  jacobi_cg(const MatrixFreeLaplacian &op, double sigma, unsigned int n_global_rows,
-            dealii::TrilinosWrappers::MPI::Vector &x, const dealii::TrilinosWrappers::MPI::Vector &b,
-            double target, unsigned int maximum_iterations, MPI_Comm communicator);
+  /**
+   * Conjugate gradients with point Jacobi for the matrix-free PPE operator
+   * A (+ sigma 1 mean(.) when sigma is not zero, the 'mean' null-space
+   * treatment), with the vector operations of one iteration fused: besides
+   * the product, one pass for p.Ap and sum(p) (one reduction), one for
+   * x += alpha p, r -= alpha q, z = D^-1 r, r.z and r.r (one reduction),
+   * and one for p = z + beta p; deal.II's SolverCG makes more passes and
+   * reductions for the same iteration. It stops when |r| <= target (r the
+   * recursively updated residual, as in deal.II's SolverCG) or after the
+   * iteration limit. The work vectors are kept between solves.
+   */
+  class JacobiCg
+  {
+  public:
+    JacobiCg();
+    ~JacobiCg();
+
+    /** Solve A x = b from the initial guess @p x. */
+    JacobiCgResult
+    solve(const MatrixFreeLaplacian &op, double sigma, unsigned int n_global_rows,
+          dealii::TrilinosWrappers::MPI::Vector &x, const dealii::TrilinosWrappers::MPI::Vector &b, double target,
+          unsigned int maximum_iterations, MPI_Comm communicator);
+
+  private:
+    struct Scratch;
+    std::unique_ptr<Scratch> scratch;
+  };
 } // namespace veisph
 
 #endif

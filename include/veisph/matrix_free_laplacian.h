@@ -9,20 +9,11 @@
 #include <veisph/candidates.h>
 #include <veisph/neighbour_list.h>
 #include <veisph/operators.h>
+#include <veisph/trilinos_forward.h>
 
 #include <memory>
 #include <vector>
 
-namespace dealii
-{
-  namespace TrilinosWrappers
-  {
-    namespace MPI
-    {
-      class Vector;
-    }
-  } // namespace TrilinosWrappers
-} // namespace dealii
 
 namespace veisph
 {
