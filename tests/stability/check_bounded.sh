@@ -14,7 +14,8 @@
 #
 # ARGS (e.g. --set "Output/Write particles=false") go to veisph after the case
 # file. The run is made under "timeout $VEISPH_TEST_TIMEOUT" (default 900 s) in
-# a fresh temporary directory; the observed ranges are printed either way.
+# a fresh temporary directory (tests/driver_common.sh); the observed ranges are
+# printed either way.
 
 set -u
 
@@ -30,35 +31,33 @@ shift 4
 bounds=("$1" "$2" "$3" "$4" "$5" "$6")
 shift 6
 
-fail() {
-  echo "FAILED: $*"
-  exit 1
-}
+[ -x "$binary" ] || { echo "FAILED: binary <$binary> is not executable"; exit 1; }
+[ -r "$case_file" ] || { echo "FAILED: cannot read the case file <$case_file>"; exit 1; }
+# driver_common.sh changes into the work directory before it copies the case
+binary=$(realpath "$binary")
+case_file=$(realpath "$case_file")
+# work directory, case.prm, fail(), Open MPI as root
+# shellcheck source=../driver_common.sh
+source "$(dirname "$(realpath "$0")")/../driver_common.sh"
 
-[ -x "$binary" ] || fail "binary <$binary> is not executable"
-[ -r "$case_file" ] || fail "cannot read the case file <$case_file>"
-workdir=$(mktemp -d "${TMPDIR:-/tmp}/veisph-bounded.XXXXXX") || fail "cannot create a temporary directory"
-trap 'rm -rf "$workdir"' EXIT
-name=$(basename "$case_file")
-cp "$case_file" "$workdir/$name" || fail "cannot copy <$case_file>"
-
-command=(timeout -k 10 "${VEISPH_TEST_TIMEOUT:-900}" mpirun --allow-run-as-root --oversubscribe -np "$nranks" "$binary"
-         "$name" --set "Output/Directory=run" --set "Time/End time=$end_time" "$@")
-echo "running in $workdir:"
+command=(timeout -k 10 "${VEISPH_TEST_TIMEOUT:-900}" mpirun -np "$nranks" "$binary"
+         case.prm --set "Output/Directory=run" --set "Time/End time=$end_time" "$@")
+echo "running in $work:"
 printf '  %q' "${command[@]}"
 echo
-(cd "$workdir" && exec setsid -w "${command[@]}") > "$workdir/.log" 2>&1 < /dev/null &
+# a session of its own, so that any rank left behind can be killed afterwards
+setsid -w "${command[@]}" > run.log 2>&1 < /dev/null &
 pid=$!
 wait $pid
 rc=$?
 pkill -KILL -s $pid 2> /dev/null
 echo "---------------- last lines of the run's output (exit code $rc) ----------------"
-tail -n 8 "$workdir/.log"
+tail -n 8 run.log
 echo "--------------------------------------------------------------------------------"
 [ $rc -eq 0 ] || fail "the run did not finish (exit code $rc)"
-[ -r "$workdir/run/statistics.csv" ] || fail "the run wrote no run/statistics.csv"
+[ -r run/statistics.csv ] || fail "the run wrote no run/statistics.csv"
 
-/usr/bin/python3 - "$workdir/run/statistics.csv" "$end_time" "${bounds[@]}" << 'EOF'
+/usr/bin/python3 - run/statistics.csv "$end_time" "${bounds[@]}" << 'EOF'
 import csv, sys
 path, end_time, min_eig, max_trace, max_speed, t_from, ke_lo, ke_hi = sys.argv[1], *map(float, sys.argv[2:])
 # the row of step 0 is the initial state, before any statistics are computed
