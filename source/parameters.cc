@@ -171,7 +171,8 @@ namespace veisph
                         "plane Couette late-time error 6e-7 instead of 6e-5 (doc/benchmarks.md).");
       prm.declare_entry("Conformation diffusivity", "0", Patterns::Double(0),
                         "Artificial diffusivity kappa of the conformation equation (of Psi = log A with the log "
-                        "formulation, of A with the plain one): + kappa lap Psi, explicit, with Morris weights; "
+                        "formulation, of A with the plain one): + kappa lap Psi, explicit, with Morris weights "
+                        "(and the time-step limit dt <= C h^2 / kappa with Time/Viscous coefficient C); "
                         "mirrors and images copy their source (zero normal gradient at walls). A stabilisation "
                         "(Sureshkumar & Beris 1995) that changes the solution: 0 (the default) leaves the model "
                         "unchanged; doc/benchmarks.md measures its cost in the Oldroyd-B start-up.");

@@ -439,6 +439,10 @@ namespace veisph
         const double wave = std::sqrt((1 - beta) / (parameters.physics.reynolds_number() *
                                                      parameters.physics.weissenberg_number()));
         dt = std::min(dt, t.elastic_coefficient * h / wave);
+        // the explicit conformation diffusion: the viscous limit with kappa
+        const double kappa = parameters.physics.conformation_diffusivity;
+        if (kappa > 0)
+          dt = std::min(dt, t.viscous_coefficient * h * h / kappa);
       }
     // land exactly on output times and the end time
     const double next_stop = std::min(next_output_time, t.end_time);
