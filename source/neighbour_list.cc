@@ -123,32 +123,25 @@ namespace veisph
         const std::size_t begin = neighbour.size();
         neighbour.insert(neighbour.end(), hit.begin(), hit.begin() + m);
         dW.resize(begin + m);
-        if (concentration_gradient == nullptr)
-          for (unsigned int q = 0; q < m; ++q)
-            {
-              const double dist = std::sqrt(hit_d2[q]);
-              double       w, dw;
-              kernel.value_and_derivative(dist, w, dw);
-              dW.set(begin + q, volume * dw / dist);
-            }
-        else
+        Vector2 gc;
+        for (unsigned int q = 0; q < m; ++q)
           {
-            const ConcentrationGradient &c    = *concentration_gradient;
-            const bool                   four = c.tensile_exponent == 4.0;
-            Vector2                      gc;
-            for (unsigned int q = 0; q < m; ++q)
+            const double dist = std::sqrt(hit_d2[q]);
+            double       w, dw;
+            kernel.value_and_derivative(dist, w, dw);
+            dW.set(begin + q, volume * dw / dist);
+            if (concentration_gradient != nullptr)
               {
-                const double dist = std::sqrt(hit_d2[q]);
-                double       w, dw;
-                kernel.value_and_derivative(dist, w, dw);
-                dW.set(begin + q, volume * dw / dist);
-                const Vector2 r  = xi - candidates.position[hit[q]];
-                const double  s  = w / c.reference_value;
-                const double  sn = four ? (s * s) * (s * s) : std::pow(s, c.tensile_exponent);
+                const ConcentrationGradient &c  = *concentration_gradient;
+                const Vector2                r  = xi - candidates.position[hit[q]];
+                const double                 s  = w / c.reference_value;
+                const double                 sn = c.tensile_exponent == 4.0 ? (s * s) * (s * s) :
+                                                                              std::pow(s, c.tensile_exponent);
                 gc += (1.0 + c.tensile_coefficient * sn) * (dW[begin + q] * r);
               }
-            concentration_gradient->value[i] = gc;
           }
+        if (concentration_gradient != nullptr)
+          concentration_gradient->value[i] = gc;
         start[i + 1] = neighbour.size();
       }
     // Release only a large excess (the first build's estimate): a shrink
