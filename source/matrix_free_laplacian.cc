@@ -150,7 +150,7 @@ namespace veisph
   MatrixFreeLaplacian::reinit(const NeighbourList &nl, const operators::LaplacianWeights &weights,
                               const CandidateSet &candidates, const std::vector<unsigned int> &rows,
                               const unsigned int offset, const int pinned,
-                              const TrilinosWrappers::MPI::Vector &owned_rows)
+                              const TrilinosWrappers::MPI::Vector &owned_rows, const bool single_precision)
   {
     Implementation &d   = *impl;
     const unsigned int n = nl.n_particles();
@@ -159,15 +159,25 @@ namespace veisph
     d.n_local            = n;
     d.pinned             = pinned;
 
+    // the weights stored elsewhere are used in place unless a float copy is
+    // asked for and they are double
     stored_weights = weights.stored;
+    if (stored_weights != nullptr && single_precision && !stored_weights->is_single_precision())
+      stored_weights = nullptr;
     if (stored_weights == nullptr)
       {
-        if (own_weights.is_single_precision() != nl.dW.is_single_precision())
-          own_weights.set_single_precision(nl.dW.is_single_precision());
-        own_weights.resize(nl.n_pairs());
-        for (unsigned int i = 0; i < n; ++i)
-          for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
-            own_weights.set(k, weights(nl, i, k));
+        const bool single = single_precision || nl.dW.is_single_precision();
+        if (own_weights.is_single_precision() != single)
+          own_weights.set_single_precision(single);
+        if (weights.stored != nullptr)
+          weights.stored->visit([&](const auto *w) { own_weights.assign(w, w + nl.n_pairs()); });
+        else
+          {
+            own_weights.resize(nl.n_pairs());
+            for (unsigned int i = 0; i < n; ++i)
+              for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+                own_weights.set(k, weights(nl, i, k));
+          }
       }
     else
       own_weights.release();

@@ -230,6 +230,12 @@ namespace veisph
                         "How BiCGStab applies the PPE operator: straight from the neighbour list "
                         "('matrix-free', no sparse matrix with Jacobi) or as an assembled Trilinos sparse matrix "
                         "('matrix'). AMG always assembles the matrix for its hierarchy.");
+      prm.declare_entry("Operator precision", "double", Patterns::Selection("double|single"),
+                        "Storage of the matrix-free operator's pair weights: 'single' keeps a float copy for the "
+                        "PPE only (vectors, sums and the diagonal stay double; the diagonal is the negated sum of "
+                        "the rounded weights, so the constant null space is kept). The product streams 8 instead "
+                        "of 12 bytes per pair; the operator is perturbed at the 1e-7 level per weight "
+                        "(doc/design.md, 'PPE operator precision'). Needs 'Operator = matrix-free'.");
       prm.declare_entry("Method", "bicgstab", Patterns::Selection("bicgstab|cg"),
                         "Krylov method: BiCGStab (any operator), or conjugate gradients, which need a symmetric "
                         "operator: the Morris pressure Laplacian with walls, periodic pairs and corners only "
@@ -442,7 +448,11 @@ namespace veisph
     pressure_solver.matrix_free        = prm.get("Operator") == "matrix-free";
     pressure_solver.null_space         = prm.get("Null space");
     pressure_solver.method             = prm.get("Method");
+    pressure_solver.single_precision_operator = prm.get("Operator precision") == "single";
     prm.leave_subsection();
+    if (pressure_solver.single_precision_operator && !pressure_solver.matrix_free)
+      input_error(source, "Pressure solver", "Operator precision",
+                  "'single' applies to the matrix-free operator only (set 'Operator = matrix-free')");
     if (!(pressure_solver.tolerance > 0 && pressure_solver.tolerance < 1))
       input_error(source, "Pressure solver", "Tolerance", "must lie in (0, 1)");
     if (pressure_solver.method == "cg")

@@ -319,7 +319,8 @@ namespace veisph
           for (unsigned int i = 0; i < n_local; ++i)
             if (ids[i] == pinned_id)
               pinned_local = i;
-          d.matrix_free_operator.reinit(nl, weights, candidates, rows, offset, pinned_local, d.rhs);
+          d.matrix_free_operator.reinit(nl, weights, candidates, rows, offset, pinned_local, d.rhs,
+                                        d.parameters.single_precision_operator);
           if (!use_matrix)
             {
               // the mirrors' pressure offsets (none in a periodic box: skip the pair loop)

@@ -3,7 +3,10 @@
 // Taylor-Green case (doubly periodic) and Poiseuille channel (walls, periodic
 // x) are run for 50 steps on all ranks and on rank 0 alone, with the pressure
 // solved to 1e-12; the velocities of every particle (matched by id) must
-// agree to max |du| / max |u| <= 1e-8 (measured: 2e-12 and 2e-16).
+// agree to max |du| / max |u| <= 1e-8 (measured: 2e-12 and 2e-16). The
+// Taylor-Green case once more with the PPE operator's weights in single
+// precision (measured: 4e-11; a weight that rounds differently on the two
+// partitions would show as about 1e-7 at most).
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -71,8 +74,7 @@ main(int argc, char **argv)
   std::streambuf *cout_buffer = std::cout.rdbuf();
   std::ostringstream sink;
 
-  const std::string cases[2][2] = {
-    {"taylor green", std::string(common) + R"(
+  const std::string taylor_green = R"(
 subsection Discretisation
   set Particle spacing = 0.04
 end
@@ -85,6 +87,13 @@ end
 subsection Geometry
   set Patch types       = periodic, periodic, periodic, periodic
   set Periodic partners = 3, 4, 1, 2
+end
+)";
+  const std::string cases[3][2] = {
+    {"taylor green", std::string(common) + taylor_green},
+    {"taylor green, single-precision PPE operator", std::string(common) + taylor_green + R"(
+subsection Pressure solver
+  set Operator precision = single
 end
 )"},
     {"poiseuille", std::string(common) + R"(

@@ -31,8 +31,9 @@ namespace veisph
    * of all real particles, rebuilt in reinit()).
    *
    * Storage: per pair nothing if the weights are stored elsewhere
-   * (NeighbourList::L), else 8 bytes (Morris weights formed once per step);
-   * per particle about 32 bytes. The matrix costs 12 bytes per entry.
+   * (NeighbourList::L) in the precision asked for, else 8 bytes (4 in
+   * single precision; Morris weights formed once per step); per particle
+   * about 32 bytes. The matrix costs 12 bytes per entry.
    */
   class MatrixFreeLaplacian
   {
@@ -44,12 +45,15 @@ namespace veisph
      * Set up for the current pairs. @p rows: global row of every real
      * particle (owned first, then ghosts); @p offset: first owned row;
      * @p pinned: owned index of the pinned particle, or -1; @p owned_rows:
-     * the solver vectors' partition.
+     * the solver vectors' partition; @p single_precision: keep the weights
+     * in float (a copy if they are stored elsewhere in double; products,
+     * sums and the diagonal stay double, and the diagonal is formed from the
+     * rounded weights, so that rows still sum to zero).
      */
     void
     reinit(const NeighbourList &nl, const operators::LaplacianWeights &weights, const CandidateSet &candidates,
            const std::vector<unsigned int> &rows, const unsigned int offset, const int pinned,
-           const dealii::TrilinosWrappers::MPI::Vector &owned_rows);
+           const dealii::TrilinosWrappers::MPI::Vector &owned_rows, const bool single_precision = false);
 
     /** Weight L_k of pair @p k (valid after reinit()). */
     double

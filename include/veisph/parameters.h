@@ -112,6 +112,8 @@ namespace veisph
       std::string  null_space         = "mean";
       /** Krylov method: "bicgstab", or "cg" where the operator is symmetric. */
       std::string  method             = "bicgstab";
+      /** Matrix-free operator: pair weights stored in float (vectors and sums stay double). */
+      bool         single_precision_operator = false;
     } pressure_solver;
 
     struct Shifting
