@@ -42,30 +42,53 @@ namespace veisph
 
 
 
-    double
-    waters_king(const double y, const double t, const double y0, const double H, const double f, const double Re,
-                const double Wi, const double beta)
+    WatersKingModes::WatersKingModes(const double t, const double H, const double Re, const double Wi,
+                                     const double beta)
+      : Re(Re)
+      , newtonian(Wi <= 0)
+      , t(t)
     {
-      if (Wi <= 0)
-        return poiseuille(y, t, y0, H, f, 1.0 / Re);
-      using complex   = std::complex<double>;
-      const double e  = (y - y0) / H;
-      double       sum = 0;
+      if (newtonian)
+        return;
+      using complex = std::complex<double>;
+      N.resize(400);
+      G.resize(400);
       for (unsigned int n = 1; n <= 400; ++n)
         {
-          const double  N  = (2.0 * n - 1.0) * PI;
-          const double  k2 = N * N / (H * H);
-          const double  a  = 1.0 + beta * Wi * k2 / Re;
+          N[n - 1]           = (2.0 * n - 1.0) * PI;
+          const double  k2   = N[n - 1] * N[n - 1] / (H * H);
+          const double  a    = 1.0 + beta * Wi * k2 / Re;
           const complex root = std::sqrt(complex(a * a - 4.0 * Wi * k2 / Re, 0.0));
           complex       rp   = (-a + root) / (2.0 * Wi);
           complex       rm   = (-a - root) / (2.0 * Wi);
           if (std::abs(rp - rm) < 1e-12 * std::abs(rp))
             rp *= 1 + 1e-9; // repeated root: the limit is approached continuously
           const double  g0 = -k2 / Re;
-          const complex G  = ((g0 - rm) * std::exp(rp * t) - (g0 - rp) * std::exp(rm * t)) / (rp - rm);
-          sum += std::sin(N * e) / (N * N * N) * G.real();
+          G[n - 1]         = (((g0 - rm) * std::exp(rp * t) - (g0 - rp) * std::exp(rm * t)) / (rp - rm)).real();
         }
+    }
+
+
+
+    double
+    WatersKingModes::velocity(const double y, const double y0, const double H, const double f) const
+    {
+      if (newtonian)
+        return poiseuille(y, t, y0, H, f, 1.0 / Re);
+      const double e   = (y - y0) / H;
+      double       sum = 0;
+      for (std::size_t n = 0; n < N.size(); ++n)
+        sum += std::sin(N[n] * e) / (N[n] * N[n] * N[n]) * G[n];
       return f * Re * H * H / 8.0 * (4 * e * (1 - e) - 32.0 * sum);
+    }
+
+
+
+    double
+    waters_king(const double y, const double t, const double y0, const double H, const double f, const double Re,
+                const double Wi, const double beta)
+    {
+      return WatersKingModes(t, H, Re, Wi, beta).velocity(y, y0, H, f);
     }
 
 

@@ -30,6 +30,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 namespace veisph
@@ -1262,6 +1263,12 @@ namespace veisph
               else
                 ut = speed;
             }
+        // the y-independent part of the Oldroyd-B series, once per output
+        std::unique_ptr<analytic::WatersKingModes> waters_king;
+        if (prm.output.reference_solution == "waters king")
+          waters_king = std::make_unique<analytic::WatersKingModes>(time, H, prm.physics.reynolds_number(),
+                                                                     prm.physics.weissenberg_number(),
+                                                                     prm.physics.viscosity_ratio);
         for (unsigned int i = 0; i < real.n_local; ++i)
           {
             const Point2 &x = real.position[i];
@@ -1272,8 +1279,7 @@ namespace veisph
             else if (prm.output.reference_solution == "poiseuille")
               ua[0] = analytic::poiseuille(x[1], time, y0, H, force_value[0], viscosity);
             else if (prm.output.reference_solution == "waters king")
-              ua[0] = analytic::waters_king(x[1], time, y0, H, force_value[0], prm.physics.reynolds_number(),
-                                            prm.physics.weissenberg_number(), prm.physics.viscosity_ratio);
+              ua[0] = waters_king->velocity(x[1], y0, H, force_value[0]);
             else
               ua[0] = analytic::plane_couette(x[1], time, y0, H, ub, ut, viscosity);
             const Vector2 err = Vector2({u[0], u[1]}) - ua;

@@ -6,6 +6,8 @@
 
 #include <veisph/types.h>
 
+#include <vector>
+
 namespace veisph
 {
   /** Analytic reference solutions for the verification cases (doc/cases.md). */
@@ -40,6 +42,30 @@ namespace veisph
     double
     waters_king(const double y, const double t, const double y0, const double H, const double f, const double Re,
                 const double Wi, const double beta);
+
+    /**
+     * The y-independent part of waters_king() at one time t, formed once:
+     * the wave numbers N and the mode amplitudes G(t) of its 400 modes (each
+     * needs a complex square root and two complex exponentials). velocity()
+     * then costs one sine per mode and gives bitwise waters_king()'s value;
+     * for a whole channel of particles this is the difference between the
+     * analytic comparison costing more than the time step and almost nothing.
+     */
+    class WatersKingModes
+    {
+    public:
+      WatersKingModes(const double t, const double H, const double Re, const double Wi, const double beta);
+
+      /** u at @p y for walls at y0 and y0 + H and the body force f. */
+      double
+      velocity(const double y, const double y0, const double H, const double f) const;
+
+    private:
+      double              Re;
+      bool                newtonian;
+      double              t;
+      std::vector<double> N, G;
+    };
 
     /**
      * Start-up of plane Couette flow between walls at y0 (speed ub along x)
