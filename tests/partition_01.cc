@@ -3,10 +3,10 @@
 // Taylor-Green case (doubly periodic) and Poiseuille channel (walls, periodic
 // x) are run for 50 steps on all ranks and on rank 0 alone, with the pressure
 // solved to 1e-12; the velocities of every particle (matched by id) must
-// agree to max |du| / max |u| <= 1e-8 (measured: 2e-12 and 2e-16). The
+// agree to max |du| / max |u| <= 1e-8 (measured: 1.1e-10 and 1.7e-16; 2e-12
+// for Taylor-Green before the AVX2 PPE product of session 6). The
 // Taylor-Green case once more with the PPE operator's weights in single
-// precision (measured: 4e-11; a weight that rounds differently on the two
-// partitions would show as about 1e-7 at most).
+// precision (measured: 3.8e-11).
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
