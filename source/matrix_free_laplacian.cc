@@ -169,18 +169,23 @@ namespace veisph
         const bool single = single_precision || nl.dW.is_single_precision();
         if (own_weights.is_single_precision() != single)
           own_weights.set_single_precision(single);
-        if (weights.stored != nullptr)
-          weights.stored->visit([&](const auto *w) { own_weights.assign(w, w + nl.n_pairs()); });
-        else
+        if (own_weights.capacity() < nl.n_pairs())
           {
-            own_weights.resize(nl.n_pairs());
-            for (unsigned int i = 0; i < n; ++i)
-              for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
-                own_weights.set(k, weights(nl, i, k));
+            // grow to the pair count plus a margin, not by reallocating (with
+            // the old and the new array alive at once) whenever it grows
+            own_weights.release();
+            own_weights.reserve(nl.n_pairs() + nl.n_pairs() / 32);
           }
+        own_weights.resize(nl.n_pairs());
+        // a copy of stored weights is made in the diagonal's loop below
+        if (weights.stored == nullptr)
+          for (unsigned int i = 0; i < n; ++i)
+            for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+              own_weights.set(k, weights(nl, i, k));
       }
     else
       own_weights.release();
+    const PairWeights *copy_from = stored_weights == nullptr ? weights.stored : nullptr;
 
     d.local_row.resize(n);
     d.minus_sum.resize(n);
@@ -191,6 +196,8 @@ namespace veisph
         double sum = 0, own = 0;
         for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
           {
+            if (copy_from != nullptr)
+              own_weights.set(k, (*copy_from)[k]);
             const double L = weight(k);
             sum -= L;
             if (candidates.source[nl.neighbour[k]] == i)

@@ -109,17 +109,6 @@ namespace veisph
       full.shrink_to_fit();
     }
 
-    /** Replace the weights by [@p begin, @p end) (rounded in single precision). */
-    template <typename T>
-    void
-    assign(const T *begin, const T *end)
-    {
-      if (single_precision)
-        single.assign(begin, end);
-      else
-        full.assign(begin, end);
-    }
-
     /** Free the storage (size and capacity 0). */
     void
     release()
