@@ -322,5 +322,33 @@ namespace veisph
           lap[i] = s;
         }
     }
+
+
+
+    void
+    laplacian_and_velocity_gradient(const NeighbourList &nl, const std::vector<Vector2> &u, std::vector<Vector2> &lap,
+                                    std::vector<Matrix2> &grad)
+    {
+      const unsigned int n = nl.n_particles();
+      lap.resize(n);
+      grad.resize(n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const Matrix2 &B = nl.B[i];
+          Vector2        s;
+          Matrix2        g;
+          for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+            {
+              const Vector2 du = u[nl.neighbour[k]] - u[i];
+              s += nl.L[k] * du;
+              const Vector2 gc = B * nl.gradient(i, k);
+              for (unsigned int a = 0; a < dim; ++a)
+                for (unsigned int c = 0; c < dim; ++c)
+                  g[a][c] += du[a] * gc[c];
+            }
+          lap[i]  = s;
+          grad[i] = g;
+        }
+    }
   } // namespace operators
 } // namespace veisph

@@ -1047,15 +1047,18 @@ namespace veisph
     // 4. predictor u* = u^n + dt nu lap u^n (+ u_s . grad u^n)
     {
       TimerOutput::Scope scope(*timer, "operators");
+      const bool ale = parameters.physics.ale_correction && parameters.shifting.enable;
       if (same_laplacian)
         {
           candidates.expand_velocity(u_old, u_cand);
-          operators::laplacian(neighbours, u_cand, lap_u);
+          if (ale || viscoelastic)
+            operators::laplacian_and_velocity_gradient(neighbours, u_cand, lap_u, grad_u);
+          else
+            operators::laplacian(neighbours, u_cand, lap_u);
         }
-      u_star.resize(n_real);
-      const bool ale = parameters.physics.ale_correction && parameters.shifting.enable;
-      if (ale || viscoelastic)
+      else if (ale || viscoelastic)
         operators::velocity_gradient(neighbours, u_cand, grad_u);
+      u_star.resize(n_real);
       if (viscoelastic)
         {
           // the polymer update has its own section: nested sections would

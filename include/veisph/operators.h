@@ -114,6 +114,15 @@ namespace veisph
     /** Vector Laplacian, component-wise. */
     void
     laplacian(const NeighbourList &nl, const std::vector<Vector2> &u, std::vector<Vector2> &lap);
+
+    /**
+     * laplacian() and velocity_gradient() of the same field in one pass over
+     * the pairs (each result bitwise that of its own function): the
+     * neighbour's value is gathered once for both.
+     */
+    void
+    laplacian_and_velocity_gradient(const NeighbourList &nl, const std::vector<Vector2> &u, std::vector<Vector2> &lap,
+                                    std::vector<Matrix2> &grad);
   } // namespace operators
 } // namespace veisph
 
