@@ -74,7 +74,7 @@ namespace veisph
     unsigned int
     compute_corrections(NeighbourList &nl, const LaplacianType laplacian, const double h,
                         const double morris_regulariser, const std::vector<Vector2> *field,
-                        std::vector<Vector2> *laplacian_of_field)
+                        std::vector<Vector2> *laplacian_of_field, std::vector<Matrix2> *gradient_of_field)
     {
       const unsigned int n = nl.n_particles();
       // the weights of a row are formed in a scratch row (double precision);
@@ -90,6 +90,8 @@ namespace veisph
           Assert(laplacian_of_field != nullptr, dealii::ExcMessage("compute_corrections(): no output for the Laplacian"));
           nl.L.release();
           laplacian_of_field->resize(n);
+          if (gradient_of_field != nullptr)
+            gradient_of_field->resize(n);
         }
       else if (nl.L.capacity() < nl.n_pairs())
         {
@@ -177,10 +179,26 @@ namespace veisph
               L[k] = morris_weight(nl, i, k, eta_h2);
           if (fused)
             {
-              // as laplacian(): sum_k L_k (f_j - f_i) in pair order
+              // as laplacian(): sum_k L_k (f_j - f_i) in pair order (and as
+              // velocity_gradient(): sum_k (f_j - f_i) (x) B G_k)
               Vector2 sum;
-              for (std::size_t k = b; k < e; ++k)
-                sum += L[k] * ((*field)[nl.neighbour[k]] - (*field)[i]);
+              if (gradient_of_field == nullptr)
+                for (std::size_t k = b; k < e; ++k)
+                  sum += L[k] * ((*field)[nl.neighbour[k]] - (*field)[i]);
+              else
+                {
+                  Matrix2 g;
+                  for (std::size_t k = b; k < e; ++k)
+                    {
+                      const Vector2 du = (*field)[nl.neighbour[k]] - (*field)[i];
+                      sum += L[k] * du;
+                      const Vector2 gc = B * nl.gradient(i, k);
+                      for (unsigned int a = 0; a < dim; ++a)
+                        for (unsigned int c = 0; c < dim; ++c)
+                          g[a][c] += du[a] * gc[c];
+                    }
+                  (*gradient_of_field)[i] = g;
+                }
               (*laplacian_of_field)[i] = sum;
             }
           else

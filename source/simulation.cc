@@ -1002,6 +1002,9 @@ namespace veisph
         }
       neighbours.build(candidates, kernel, volume, parameters.shifting.enable ? &concentration_gradient : nullptr);
     }
+    // grad u^n: for the ALE term u_s . grad u and for the polymer update
+    const bool need_velocity_gradient =
+      (parameters.physics.ale_correction && parameters.shifting.enable) || viscoelastic;
     {
       TimerOutput::Scope scope(*timer, "corrections");
       // The viscous Laplacian's weights are stored only if the PPE uses them;
@@ -1010,9 +1013,10 @@ namespace veisph
         operators::compute_corrections(neighbours, laplacian_type, h, parameters.discretisation.morris_regulariser);
       else
         {
+          // the velocity gradient of u^n (ALE term, polymer update) in the same pass
           candidates.expand_velocity(u_old, u_cand);
           operators::compute_corrections(neighbours, laplacian_type, h, parameters.discretisation.morris_regulariser,
-                                         &u_cand, &lap_u);
+                                         &u_cand, &lap_u, need_velocity_gradient ? &grad_u : nullptr);
         }
     }
 
@@ -1048,16 +1052,15 @@ namespace veisph
     {
       TimerOutput::Scope scope(*timer, "operators");
       const bool ale = parameters.physics.ale_correction && parameters.shifting.enable;
+      // (without the same Laplacian, the corrections' pass formed both)
       if (same_laplacian)
         {
           candidates.expand_velocity(u_old, u_cand);
-          if (ale || viscoelastic)
+          if (need_velocity_gradient)
             operators::laplacian_and_velocity_gradient(neighbours, u_cand, lap_u, grad_u);
           else
             operators::laplacian(neighbours, u_cand, lap_u);
         }
-      else if (ale || viscoelastic)
-        operators::velocity_gradient(neighbours, u_cand, grad_u);
       u_star.resize(n_real);
       if (viscoelastic)
         {

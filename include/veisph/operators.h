@@ -45,14 +45,17 @@ namespace veisph
      * the Laplacian weights L_ij, or, if @p field is given, applies them to
      * it at once (@p laplacian_of_field = <lap field>, bitwise as laplacian()
      * would give) and stores no weights (NeighbourList::L is released: 8
-     * bytes per pair saved when nothing else needs them). Returns the
-     * number of particles whose consistent Laplacian fell back to the Morris
-     * form (degenerate neighbourhood).
+     * bytes per pair saved when nothing else needs them); with
+     * @p gradient_of_field as well, also velocity_gradient() of the field in
+     * the same pass (bitwise the same). Returns the number of particles
+     * whose consistent Laplacian fell back to the Morris form (degenerate
+     * neighbourhood).
      */
     unsigned int
     compute_corrections(NeighbourList &nl, const LaplacianType laplacian, const double h,
                         const double morris_regulariser = 0.01, const std::vector<Vector2> *field = nullptr,
-                        std::vector<Vector2> *laplacian_of_field = nullptr);
+                        std::vector<Vector2> *laplacian_of_field = nullptr,
+                        std::vector<Matrix2> *gradient_of_field = nullptr);
 
     /** Morris / Cummins-Rudman Laplacian weight -2 (r.G)/(r^2 + eta h^2) of pair @p k of particle @p i. */
     inline double
