@@ -285,21 +285,25 @@ namespace veisph
 
 
     void
-    tensor_component_gradients(const NeighbourList &nl, const std::vector<Matrix2> &tau, double *grad,
-                               const std::size_t stride)
+    tensor_divergence_and_component_gradients(const NeighbourList &nl, const std::vector<Matrix2> &tau,
+                                              std::vector<Vector2> &div, double *grad, const std::size_t stride)
     {
       const unsigned int n = nl.n_particles();
+      div.resize(n);
       for (unsigned int i = 0; i < n; ++i)
         {
           const Matrix2 &        B = nl.B[i];
+          Vector2                s;
           std::array<Vector2, 4> g;
           for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
             {
-              const Vector2  gc = B * nl.gradient(i, k);
-              const Matrix2 &tj = tau[nl.neighbour[k]];
+              const Vector2 gc = B * nl.gradient(i, k);
+              const Matrix2 dt = tau[nl.neighbour[k]] - tau[i];
+              s += dt * gc;
               for (unsigned int q = 0; q < 4; ++q)
-                g[q] += (tj[q / 2][q % 2] - tau[i][q / 2][q % 2]) * gc;
+                g[q] += dt[q / 2][q % 2] * gc;
             }
+          div[i]      = s;
           double *out = grad + std::size_t(i) * stride;
           for (unsigned int q = 0; q < 4; ++q)
             {

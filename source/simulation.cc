@@ -694,12 +694,14 @@ namespace veisph
       }
     else
       candidates.expand_stress(stress_real, stress_cand);
-    operators::tensor_divergence(neighbours, stress_cand, polymer_force);
     if (extrapolate_stress)
       {
-        // gradients of the four components at the owned particles, for the next step
-        operators::tensor_component_gradients(neighbours, stress_cand, real.properties.data() + stress_gradient_offset, np);
+        // with the gradients of the four components at the owned particles, for the next step
+        operators::tensor_divergence_and_component_gradients(neighbours, stress_cand, polymer_force,
+                                                             real.properties.data() + stress_gradient_offset, np);
       }
+    else
+      operators::tensor_divergence(neighbours, stress_cand, polymer_force);
     for (unsigned int i = 0; i < n_local; ++i)
       polymer_force[i] *= polymer_coefficient;
   }

@@ -101,14 +101,15 @@ namespace veisph
     tensor_divergence(const NeighbourList &nl, const std::vector<Matrix2> &tau, std::vector<Vector2> &div);
 
     /**
-     * Corrected gradients of the four components of a tensor field in one
-     * pass over the pairs (each bitwise equal to gradient() of that
-     * component), written to grad[i stride + 2 q + d] = d tau_q / d x_d,
-     * q = 2 a + b for tau_ab (e.g. straight into a particle property array).
+     * tensor_divergence() of a tensor field and, in the same pass over the
+     * pairs, the corrected gradients of its four components (each bitwise
+     * equal to gradient() of that component), written to
+     * grad[i stride + 2 q + d] = d tau_q / d x_d, q = 2 a + b for tau_ab
+     * (e.g. straight into a particle property array).
      */
     void
-    tensor_component_gradients(const NeighbourList &nl, const std::vector<Matrix2> &tau, double *grad,
-                               const std::size_t stride);
+    tensor_divergence_and_component_gradients(const NeighbourList &nl, const std::vector<Matrix2> &tau,
+                                              std::vector<Vector2> &div, double *grad, const std::size_t stride);
 
     /** <lap phi>_i = sum_j L_ij (phi_j - phi_i). */
     void
