@@ -452,7 +452,8 @@ namespace veisph
     prm.leave_subsection();
     if (pressure_solver.single_precision_operator && !pressure_solver.matrix_free)
       input_error(source, "Pressure solver", "Operator precision",
-                  "'single' applies to the matrix-free operator only (set 'Operator = matrix-free')");
+                  "'single' applies to the matrix-free operator only (set 'Operator = matrix-free', or 'Operator "
+                  "precision = double' for the assembled matrix)");
     if (!(pressure_solver.tolerance > 0 && pressure_solver.tolerance < 1))
       input_error(source, "Pressure solver", "Tolerance", "must lie in (0, 1)");
     if (pressure_solver.method == "cg")
