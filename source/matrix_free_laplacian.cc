@@ -177,15 +177,12 @@ namespace veisph
             own_weights.reserve(nl.n_pairs() + nl.n_pairs() / 32);
           }
         own_weights.resize(nl.n_pairs());
-        // a copy of stored weights is made in the diagonal's loop below
-        if (weights.stored == nullptr)
-          for (unsigned int i = 0; i < n; ++i)
-            for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
-              own_weights.set(k, weights(nl, i, k));
       }
     else
       own_weights.release();
-    const PairWeights *copy_from = stored_weights == nullptr ? weights.stored : nullptr;
+    // the own weights (formed, or copied from stored ones) are written in the
+    // diagonal's loop below: one pass over the pairs
+    const bool form_own = stored_weights == nullptr;
 
     d.local_row.resize(n);
     d.minus_sum.resize(n);
@@ -196,8 +193,8 @@ namespace veisph
         double sum = 0, own = 0;
         for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
           {
-            if (copy_from != nullptr)
-              own_weights.set(k, (*copy_from)[k]);
+            if (form_own)
+              own_weights.set(k, weights(nl, i, k));
             const double L = weight(k);
             sum -= L;
             if (candidates.source[nl.neighbour[k]] == i)
