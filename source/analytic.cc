@@ -50,10 +50,11 @@ namespace veisph
     {
       if (newtonian)
         return;
-      using complex = std::complex<double>;
-      N.resize(400);
-      G.resize(400);
-      for (unsigned int n = 1; n <= 400; ++n)
+      using complex                  = std::complex<double>;
+      constexpr unsigned int n_modes = 400;
+      N.resize(n_modes);
+      G.resize(n_modes);
+      for (unsigned int n = 1; n <= n_modes; ++n)
         {
           N[n - 1]           = (2.0 * n - 1.0) * PI;
           const double  k2   = N[n - 1] * N[n - 1] / (H * H);

@@ -27,6 +27,17 @@ namespace veisph
 
     namespace
     {
+      /** g += du (x) gc, the velocity gradient's term of one pair (g_ac += du_a gc_c). */
+      inline void
+      add_outer_product(Matrix2 &g, const Vector2 &du, const Vector2 &gc)
+      {
+        for (unsigned int a = 0; a < dim; ++a)
+          for (unsigned int c = 0; c < dim; ++c)
+            g[a][c] += du[a] * gc[c];
+      }
+
+
+
       /**
        * Solve the symmetric 5x5 system M s = e by Cholesky. Returns false if M
        * is not (numerically) positive definite.
@@ -193,9 +204,7 @@ namespace veisph
                       const Vector2 du = (*field)[nl.neighbour[k]] - (*field)[i];
                       sum += L[k] * du;
                       const Vector2 gc = B * nl.gradient(i, k);
-                      for (unsigned int a = 0; a < dim; ++a)
-                        for (unsigned int c = 0; c < dim; ++c)
-                          g[a][c] += du[a] * gc[c];
+                      add_outer_product(g, du, gc);
                     }
                   (*gradient_of_field)[i] = g;
                 }
@@ -257,9 +266,7 @@ namespace veisph
             {
               const Vector2 du = u[nl.neighbour[k]] - u[i];
               const Vector2 gc = B * nl.gradient(i, k);
-              for (unsigned int a = 0; a < dim; ++a)
-                for (unsigned int c = 0; c < dim; ++c)
-                  g[a][c] += du[a] * gc[c];
+              add_outer_product(g, du, gc);
             }
           grad[i] = g;
         }
@@ -364,9 +371,7 @@ namespace veisph
               const Vector2 du = u[nl.neighbour[k]] - u[i];
               s += nl.L[k] * du;
               const Vector2 gc = B * nl.gradient(i, k);
-              for (unsigned int a = 0; a < dim; ++a)
-                for (unsigned int c = 0; c < dim; ++c)
-                  g[a][c] += du[a] * gc[c];
+              add_outer_product(g, du, gc);
             }
           lap[i]  = s;
           grad[i] = g;

@@ -235,7 +235,8 @@ namespace veisph
                         "PPE only (vectors, sums and the diagonal stay double; the diagonal is the negated sum of "
                         "the rounded weights, so the constant null space is kept). The product streams 8 instead "
                         "of 12 bytes per pair; the operator is perturbed at the 1e-7 level per weight "
-                        "(doc/design.md, 'PPE operator precision'). Needs 'Operator = matrix-free'.");
+                        "(doc/design.md, 'The PPE operator's weights in single precision'). Needs 'Operator = "
+                        "matrix-free'.");
       prm.declare_entry("Method", "bicgstab", Patterns::Selection("bicgstab|cg"),
                         "Krylov method: BiCGStab (any operator), or conjugate gradients, which need a symmetric "
                         "operator: the Morris pressure Laplacian with walls, periodic pairs and corners only "

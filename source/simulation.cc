@@ -1005,8 +1005,8 @@ namespace veisph
       neighbours.build(candidates, kernel, volume, parameters.shifting.enable ? &concentration_gradient : nullptr);
     }
     // grad u^n: for the ALE term u_s . grad u and for the polymer update
-    const bool need_velocity_gradient =
-      (parameters.physics.ale_correction && parameters.shifting.enable) || viscoelastic;
+    const bool ale                    = parameters.physics.ale_correction && parameters.shifting.enable;
+    const bool need_velocity_gradient = ale || viscoelastic;
     {
       TimerOutput::Scope scope(*timer, "corrections");
       // The viscous Laplacian's weights are stored only if the PPE uses them;
@@ -1053,7 +1053,6 @@ namespace veisph
     // 4. predictor u* = u^n + dt nu lap u^n (+ u_s . grad u^n)
     {
       TimerOutput::Scope scope(*timer, "operators");
-      const bool ale = parameters.physics.ale_correction && parameters.shifting.enable;
       // (without the same Laplacian, the corrections' pass formed both)
       if (same_laplacian)
         {
