@@ -103,6 +103,13 @@ namespace veisph
                         "c_e = sqrt((1 - beta)/(Re Wi)).");
       prm.declare_entry("Maximum steps", "0", Patterns::Integer(0),
                         "Stop after this many steps (0: no limit; End time still applies).");
+      prm.declare_entry("Scheme", "euler", Patterns::Selection("euler|verlet"),
+                        "Time stepping of the projection. 'euler': the reference's first-order step, the "
+                        "pressure gradient of the end of the step (its energy loss per step is dt^2 |grad p|^2, "
+                        "a first-order error in the decay of vortices). 'verlet': velocity Verlet, the mean of "
+                        "the pressure gradients of the step's start and end, and positions predicted with the "
+                        "start's acceleration f - grad p (same cost, 16 B more per particle; the first step of a "
+                        "run is an 'euler' step). doc/design.md, 'Velocity-Verlet projection'.");
     }
     prm.leave_subsection();
 
@@ -341,6 +348,7 @@ namespace veisph
     time.elastic_coefficient = prm.get_double("Elastic coefficient");
     time.maximum_speed       = prm.get_double("Maximum speed");
     time.maximum_steps       = prm.get_integer("Maximum steps");
+    time.scheme              = prm.get("Scheme");
     prm.leave_subsection();
     require_positive(time.cfl_coefficient, source, "Time", "CFL coefficient");
     require_positive(time.viscous_coefficient, source, "Time", "Viscous coefficient");

@@ -130,6 +130,9 @@ namespace veisph
     unsigned int                    previous_pressure_offset = 0;
     /** Whether wall mirrors carry the wall-curvature correction (and particles store grad p). */
     bool                            wall_curvature = false;
+    /** 'Time/Scheme = verlet': the step uses the pressure gradient of its start (stored by particles). */
+    bool                            verlet = false;
+    /** Each particle's grad p of the last step (wall curvature correction, Verlet). */
     unsigned int                    pressure_gradient_offset = 0;
 
     /** viscosity: the total 1/Re; momentum_viscosity: the predictor's (1/Re, or (beta + alpha_evss)/Re). */
@@ -319,7 +322,8 @@ namespace veisph
           any_wall = any_wall || t == "wall";
         wall_curvature = any_wall;
       }
-    if (wall_curvature)
+    verlet = prm.time.scheme == "verlet";
+    if (wall_curvature || verlet)
       pressure_gradient_offset = layout.add("pressure_gradient", 2, true);
     if (viscoelastic)
       conformation_offset = layout.add("conformation", 4, false);
@@ -342,7 +346,7 @@ namespace veisph
         props[pressure_offset]     = 0;
         if (extrapolate_pressure)
           props[previous_pressure_offset] = 0;
-        if (wall_curvature)
+        if (wall_curvature || verlet)
           props[pressure_gradient_offset] = props[pressure_gradient_offset + 1] = 0;
         if (viscoelastic)
           {
@@ -947,16 +951,30 @@ namespace veisph
     const double       support = kernel.support_radius();
     const double       t_new   = time + dt;
     last_dt                    = dt;
+    // Verlet: weight of the pressure gradient of the step's start (the
+    // first step of a run has none and is an Euler step)
+    const double kappa = verlet && step > 0 ? 0.5 : 0.0;
+    // the start's acceleration f - grad p^n, which Verlet's positions use
+    body_force->set_time(time);
+    const auto start_acceleration = [&](const Point2 &x, const double *props) {
+      const double *g = props + pressure_gradient_offset;
+      const Vector2 f = constant_force ? force_value : Vector2({body_force->value(x, 0), body_force->value(x, 1)});
+      return Vector2(f - Vector2({g[0], g[1]}));
+    };
 
-    // 1. predicted positions r* = r^n + dt u^n, re-binned
+    // 1. predicted positions r* = r^n + dt u^n (Verlet: + dt^2/2 (f - grad p^n)), re-binned
     {
       TimerOutput::Scope scope(*timer, "sort and ghosts");
       std::vector<Point2> &x = real.position;
       x.resize(real.n_local);
       for (unsigned int i = 0; i < real.n_local; ++i)
         {
-          const double *u = &real.properties[std::size_t(i) * np + velocity_offset];
-          x[i] += dt * Vector2({u[0], u[1]});
+          const double *props = &real.properties[std::size_t(i) * np];
+          const double *u     = props + velocity_offset;
+          Vector2       d     = dt * Vector2({u[0], u[1]});
+          if (kappa != 0)
+            d += 0.5 * dt * dt * start_acceleration(x[i], props);
+          x[i] += d;
         }
       reflect_escapees(x);
       real.properties.resize(std::size_t(real.n_local) * np);
@@ -972,7 +990,13 @@ namespace veisph
                           real.properties[std::size_t(i) * np + velocity_offset + 1]});
     x_old.resize(n_local);
     for (unsigned int i = 0; i < n_local; ++i)
-      x_old[i] = real.position[i] - dt * u_old[i];
+      {
+        x_old[i] = real.position[i] - dt * u_old[i];
+        // (a position-dependent force is taken at this estimate of r^n: the
+        // difference is of order dt^3 |u| |grad f|)
+        if (kappa != 0)
+          x_old[i] -= 0.5 * dt * dt * start_acceleration(x_old[i], &real.properties[std::size_t(i) * np]);
+      }
 
     // 2. mirrors, periodic images, neighbour lists, corrections
     {
@@ -1130,7 +1154,7 @@ namespace veisph
         pcout << "Warning: " << message.str() << std::endl;
       }
 
-    // 6. projection u^{n+1} = u* + dt (f - grad p), positions
+    // 6. projection u^{n+1} = u* + dt (f - grad p) (Verlet: the mean of grad p^n and grad p^{n+1}), positions
     {
       TimerOutput::Scope scope(*timer, "operators");
       particles->update_ghosts(pressure, 1);
@@ -1143,20 +1167,24 @@ namespace veisph
           const Vector2 f = constant_force ? force_value :
                                              Vector2({body_force->value(real.position[i], 0),
                                                       body_force->value(real.position[i], 1)});
-          const Vector2 u_new = u_star[i] + dt * (f - grad_p[i]);
+          double *      props = &real.properties[std::size_t(i) * np];
+          const Vector2 u_new =
+            kappa == 0 ? Vector2(u_star[i] + dt * (f - grad_p[i])) :
+                         Vector2(u_star[i] + dt * (f - (1 - kappa) * grad_p[i] -
+                                                   kappa * Vector2({props[pressure_gradient_offset],
+                                                                    props[pressure_gradient_offset + 1]})));
           if (!(std::isfinite(u_new[0]) && std::isfinite(u_new[1]) && std::isfinite(pressure[i])))
             bad_id = std::min(bad_id, real.id[i]);
           real.position[i] = x_old[i] + 0.5 * dt * (u_old[i] + u_new) + delta_r[i];
           // stored wrapped, as the particle handler holds it, so that a run
           // resumed from a checkpoint continues from identical numbers
           geometry->wrap(real.position[i]);
-          double *props                = &real.properties[std::size_t(i) * np];
           props[velocity_offset]       = u_new[0];
           props[velocity_offset + 1]   = u_new[1];
           if (extrapolate_pressure)
             props[previous_pressure_offset] = props[pressure_offset];
           props[pressure_offset]       = pressure[i];
-          if (wall_curvature)
+          if (wall_curvature || verlet)
             {
               props[pressure_gradient_offset]     = grad_p[i][0];
               props[pressure_gradient_offset + 1] = grad_p[i][1];

@@ -6,7 +6,9 @@
 // agree to max |du| / max |u| <= 1e-8 (measured: 1.1e-10 and 1.7e-16; 2e-12
 // for Taylor-Green before the AVX2 PPE product of session 6). The
 // Taylor-Green case once more with the PPE operator's weights in single
-// precision (measured: 3.8e-11).
+// precision (measured: 3.8e-11), and with velocity-Verlet steps, whose
+// particles carry the previous step's pressure gradient across ranks
+// (measured: 5.8e-11).
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -89,11 +91,16 @@ subsection Geometry
   set Periodic partners = 3, 4, 1, 2
 end
 )";
-  const std::string cases[3][2] = {
+  const std::string cases[4][2] = {
     {"taylor green", std::string(common) + taylor_green},
     {"taylor green, single-precision PPE operator", std::string(common) + taylor_green + R"(
 subsection Pressure solver
   set Operator precision = single
+end
+)"},
+    {"taylor green, velocity-Verlet steps", std::string(common) + taylor_green + R"(
+subsection Time
+  set Scheme = verlet
 end
 )"},
     {"poiseuille", std::string(common) + R"(

@@ -36,6 +36,8 @@ namespace veisph
       double       maximum_speed       = 1e4;
       double       maximum_time_step   = 1.0;
       unsigned int maximum_steps       = 0;
+      /** 'euler' (first-order projection) or 'verlet' (velocity-Verlet projection). */
+      std::string  scheme              = "euler";
     } time;
 
     struct Discretisation

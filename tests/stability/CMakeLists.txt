@@ -30,3 +30,16 @@ ADD_TEST(NAME stability/cavity_log_bounded
           --set "Output/Write particles=false")
 SET_TESTS_PROPERTIES(stability/cavity_plain_fails stability/cavity_log_bounded PROPERTIES
                      LABELS "stability;slow" TIMEOUT 1500 ENVIRONMENT "VEISPH_TEST_TIMEOUT=1400")
+
+# Where the first-order time step fails: tests/taylor_green_verlet.prm (dx = 1/25, CFL 0.2, to
+# t = 0.1, bound 7e-3 on the max Linf error; the Verlet scheme measured 5.3e-3) run with
+# 'Time/Scheme = euler' exceeds the bound (measured 1.1e-2) and must be reported as a failed
+# verification. About 1 s; 1 and 2 ranks.
+FOREACH(_ranks 1 2)
+  ADD_TEST(NAME stability/taylor_green_euler_time_error.mpirun=${_ranks}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../bad_input/check_rejected.sh $<TARGET_FILE:veisph> ${_ranks}
+            ${CMAKE_CURRENT_SOURCE_DIR}/../taylor_green_verlet.prm
+            ${CMAKE_CURRENT_SOURCE_DIR}/taylor_green_euler_time_error.expect
+            --set "Time/Scheme=euler")
+  SET_TESTS_PROPERTIES(stability/taylor_green_euler_time_error.mpirun=${_ranks} PROPERTIES LABELS "stability" TIMEOUT 120)
+ENDFOREACH()
