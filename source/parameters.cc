@@ -103,13 +103,13 @@ namespace veisph
                         "c_e = sqrt((1 - beta)/(Re Wi)).");
       prm.declare_entry("Maximum steps", "0", Patterns::Integer(0),
                         "Stop after this many steps (0: no limit; End time still applies).");
-      prm.declare_entry("Scheme", "euler", Patterns::Selection("euler|verlet"),
+      prm.declare_entry("Scheme", "verlet", Patterns::Selection("euler|verlet"),
                         "Time stepping of the projection. 'euler': the reference's first-order step, the "
                         "pressure gradient of the end of the step (its energy loss per step is dt^2 |grad p|^2, "
                         "a first-order error in the decay of vortices). 'verlet': velocity Verlet, the mean of "
                         "the pressure gradients of the step's start and end, and positions predicted with the "
                         "start's acceleration f - grad p (same cost, 16 B more per particle; the first step of a "
-                        "run is an 'euler' step). doc/design.md, 'Velocity-Verlet projection'.");
+                        "run is an 'euler' step; the default). doc/design.md, 'Velocity-Verlet projection'.");
     }
     prm.leave_subsection();
 

@@ -3,12 +3,12 @@
 // Taylor-Green case (doubly periodic) and Poiseuille channel (walls, periodic
 // x) are run for 50 steps on all ranks and on rank 0 alone, with the pressure
 // solved to 1e-12; the velocities of every particle (matched by id) must
-// agree to max |du| / max |u| <= 1e-8 (measured: 1.1e-10 and 1.7e-16; 2e-12
-// for Taylor-Green before the AVX2 PPE product of session 6). The
-// Taylor-Green case once more with the PPE operator's weights in single
-// precision (measured: 3.8e-11), and with velocity-Verlet steps, whose
-// particles carry the previous step's pressure gradient across ranks
-// (measured: 5.8e-11).
+// agree to max |du| / max |u| <= 1e-8. The default velocity-Verlet steps,
+// whose particles carry the previous step's pressure gradient across ranks
+// (measured: 5.8e-11 and 1.8e-16), the Taylor-Green case once more with
+// the PPE operator's weights in single precision (measured: 7.1e-11), and with
+// Euler steps (measured: 1.1e-10; 2e-12 before the AVX2 PPE product of
+// session 6).
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -98,9 +98,9 @@ subsection Pressure solver
   set Operator precision = single
 end
 )"},
-    {"taylor green, velocity-Verlet steps", std::string(common) + taylor_green + R"(
+    {"taylor green, Euler steps", std::string(common) + taylor_green + R"(
 subsection Time
-  set Scheme = verlet
+  set Scheme = euler
 end
 )"},
     {"poiseuille", std::string(common) + R"(

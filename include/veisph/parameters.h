@@ -37,7 +37,7 @@ namespace veisph
       double       maximum_time_step   = 1.0;
       unsigned int maximum_steps       = 0;
       /** 'euler' (first-order projection) or 'verlet' (velocity-Verlet projection). */
-      std::string  scheme              = "euler";
+      std::string  scheme              = "verlet";
     } time;
 
     struct Discretisation
