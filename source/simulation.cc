@@ -753,7 +753,7 @@ namespace veisph
     AssertThrow(fields == state.fields,
                 ExcMessage("Cannot resume from " + chosen + ": it stores the particle fields " +
                            describe(state.fields) + " but " + prm.source + " needs " + describe(fields) +
-                           " (a different model, formulation or option set); resume with the case that wrote it."));
+                           " (a different model, formulation or option set, e.g. 'Time/Scheme': Euler steps without walls store no pressure gradient); resume with the case that wrote it."));
     AssertThrow(std::abs(state.particle_spacing - dx) <= 1e-12 * dx,
                 ExcMessage("Cannot resume from " + chosen + ": it was written with 'Particle spacing' " +
                            std::to_string(state.particle_spacing) + ", but " + prm.source + " has " +
@@ -953,7 +953,7 @@ namespace veisph
     last_dt                    = dt;
     // Verlet: weight of the pressure gradient of the step's start (the
     // first step of a run has none and is an Euler step)
-    const double kappa = verlet && step > 0 ? 0.5 : 0.0;
+    const double start_weight = verlet && step > 0 ? 0.5 : 0.0;
     // the start's acceleration f - grad p^n, which Verlet's positions use
     body_force->set_time(time);
     const auto start_acceleration = [&](const Point2 &x, const double *props) {
@@ -972,7 +972,7 @@ namespace veisph
           const double *props = &real.properties[std::size_t(i) * np];
           const double *u     = props + velocity_offset;
           Vector2       d     = dt * Vector2({u[0], u[1]});
-          if (kappa != 0)
+          if (start_weight != 0)
             d += 0.5 * dt * dt * start_acceleration(x[i], props);
           x[i] += d;
         }
@@ -994,7 +994,7 @@ namespace veisph
         x_old[i] = real.position[i] - dt * u_old[i];
         // (a position-dependent force is taken at this estimate of r^n: the
         // difference is of order dt^3 |u| |grad f|)
-        if (kappa != 0)
+        if (start_weight != 0)
           x_old[i] -= 0.5 * dt * dt * start_acceleration(x_old[i], &real.properties[std::size_t(i) * np]);
       }
 
@@ -1168,11 +1168,14 @@ namespace veisph
                                              Vector2({body_force->value(real.position[i], 0),
                                                       body_force->value(real.position[i], 1)});
           double *      props = &real.properties[std::size_t(i) * np];
+          // (Verlet: grad p^n is still in the properties; it is replaced by grad p^{n+1} below)
+          const Vector2 grad_p_start =
+            start_weight == 0 ? Vector2() :
+                                Vector2({props[pressure_gradient_offset], props[pressure_gradient_offset + 1]});
           const Vector2 u_new =
-            kappa == 0 ? Vector2(u_star[i] + dt * (f - grad_p[i])) :
-                         Vector2(u_star[i] + dt * (f - (1 - kappa) * grad_p[i] -
-                                                   kappa * Vector2({props[pressure_gradient_offset],
-                                                                    props[pressure_gradient_offset + 1]})));
+            start_weight == 0 ?
+              Vector2(u_star[i] + dt * (f - grad_p[i])) :
+              Vector2(u_star[i] + dt * (f - (1 - start_weight) * grad_p[i] - start_weight * grad_p_start));
           if (!(std::isfinite(u_new[0]) && std::isfinite(u_new[1]) && std::isfinite(pressure[i])))
             bad_id = std::min(bad_id, real.id[i]);
           real.position[i] = x_old[i] + 0.5 * dt * (u_old[i] + u_new) + delta_r[i];
