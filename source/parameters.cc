@@ -108,8 +108,9 @@ namespace veisph
                         "pressure gradient of the end of the step (its energy loss per step is dt^2 |grad p|^2, "
                         "a first-order error in the decay of vortices). 'verlet': velocity Verlet, the mean of "
                         "the pressure gradients of the step's start and end, and positions predicted with the "
-                        "start's acceleration f - grad p (same cost, 16 B more per particle; the first step of a "
-                        "run is an 'euler' step; the default). doc/design.md, 'Velocity-Verlet projection'.");
+                        "start's acceleration f - grad p (same cost; the stored pressure gradient takes 16 B per "
+                        "copy of the properties, about 50 B per particle; the first step of a run is an 'euler' "
+                        "step; the default). doc/design.md, 'Velocity-Verlet projection'.");
     }
     prm.leave_subsection();
 

@@ -128,7 +128,7 @@ namespace veisph
     /** With 'Initial guess = extrapolated': particles also store the pressure of the step before. */
     bool                            extrapolate_pressure     = false;
     unsigned int                    previous_pressure_offset = 0;
-    /** Whether wall mirrors carry the wall-curvature correction (and particles store grad p). */
+    /** Whether wall mirrors carry the wall-curvature correction (particles then store grad p, as with Verlet). */
     bool                            wall_curvature = false;
     /** 'Time/Scheme = verlet': the step uses the pressure gradient of its start (stored by particles). */
     bool                            verlet = false;
@@ -753,7 +753,7 @@ namespace veisph
     AssertThrow(fields == state.fields,
                 ExcMessage("Cannot resume from " + chosen + ": it stores the particle fields " +
                            describe(state.fields) + " but " + prm.source + " needs " + describe(fields) +
-                           " (a different model, formulation or option set, e.g. 'Time/Scheme': Euler steps without walls store no pressure gradient); resume with the case that wrote it."));
+                           " (a different model, formulation or option set, e.g. 'Time/Scheme': Euler steps without the wall-curvature correction store no pressure gradient); resume with the case that wrote it."));
     AssertThrow(std::abs(state.particle_spacing - dx) <= 1e-12 * dx,
                 ExcMessage("Cannot resume from " + chosen + ": it was written with 'Particle spacing' " +
                            std::to_string(state.particle_spacing) + ", but " + prm.source + " has " +
@@ -992,8 +992,9 @@ namespace veisph
     for (unsigned int i = 0; i < n_local; ++i)
       {
         x_old[i] = real.position[i] - dt * u_old[i];
-        // (a position-dependent force is taken at this estimate of r^n: the
-        // difference is of order dt^3 |u| |grad f|)
+        // (a position-dependent force is taken at this estimate of r^n, off
+        // by dt^2/2 |a|, so x_old is off by about dt^4/4 |a| |grad f|; from
+        // the wrapped r*, which assumes a periodic f across periodic sides)
         if (start_weight != 0)
           x_old[i] -= 0.5 * dt * dt * start_acceleration(x_old[i], &real.properties[std::size_t(i) * np]);
       }
