@@ -368,11 +368,12 @@ def chart(case, rows, path):
         axis.set_xlabel(xlabel)
         axis.set_ylabel("error")
         axis.grid(True, which="both", alpha=0.3)
-    axes[1].legend(fontsize=7)
+    # beside the panels, so that it hides no data however many series there are
+    axes[1].legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))
     ranks = rows[0]["ranks"] if rows else 1
     figure.suptitle(f"{spec['title']} ({ranks} MPI rank{'s' if ranks != 1 else ''})")
     figure.tight_layout()
-    figure.savefig(path, dpi=120)
+    figure.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(figure)
 
 
