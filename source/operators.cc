@@ -85,7 +85,8 @@ namespace veisph
     unsigned int
     compute_corrections(NeighbourList &nl, const LaplacianType laplacian, const double h,
                         const double morris_regulariser, const std::vector<Vector2> *field,
-                        std::vector<Vector2> *laplacian_of_field, std::vector<Matrix2> *gradient_of_field)
+                        std::vector<Vector2> *laplacian_of_field, std::vector<Matrix2> *gradient_of_field,
+                        const bool gradient_weight)
     {
       const unsigned int n = nl.n_particles();
       // the weights of a row are formed in a scratch row (double precision);
@@ -139,7 +140,8 @@ namespace veisph
                 {
                   const double zx = -r[0] * inv_h, zy = -r[1] * inv_h;
                   const double d[5] = {zx, zy, 0.5 * zx * zx, zx * zy, 0.5 * zy * zy};
-                  const double w    = nl.kernel_value(r);
+                  // (dW = V W'(r)/r <= 0 is stored; W(r) would be evaluated again)
+                  const double w    = gradient_weight ? -double(nl.dW[k]) : nl.kernel_value(r);
                   L[k]              = w;
                   for (unsigned int p = 0; p < 5; ++p)
                     for (unsigned int q = 0; q <= p; ++q)

@@ -128,6 +128,12 @@ namespace veisph
       prm.declare_entry("Pressure Laplacian", "morris", Patterns::Selection("morris|consistent|same"),
                         "Discrete Laplacian of the pressure Poisson equation: 'morris' (symmetric, keeps the "
                         "projection energy-stable), 'consistent', or 'same' as the viscous 'Laplacian'.");
+      prm.declare_entry("Least-squares weight", "kernel", Patterns::Selection("kernel|kernel gradient"),
+                        "Weights of the consistent Laplacian's least-squares fit: 'kernel', W(r), or 'kernel "
+                        "gradient', -V W'(r)/r, which the pairs store already, so that no kernel is evaluated "
+                        "again (Oldroyd-B channel at dx = 1/30: corrections 1.07 -> 0.69 us per particle-step; "
+                        "mean L2 error 5.34e-3 -> 5.42e-3; Newtonian Poiseuille errors about 20% larger, both "
+                        "second order). doc/performance.md, section 9.");
       prm.declare_entry("Morris regulariser", "0.01", Patterns::Double(0),
                         "eta in L_ij = -2 r.G/(r^2 + eta h^2) of the Morris Laplacian (0.01 in the reference).");
       prm.declare_entry("Wall curvature correction", "true", Patterns::Bool(),
@@ -367,6 +373,7 @@ namespace veisph
     if (discretisation.pressure_laplacian == "same")
       discretisation.pressure_laplacian = discretisation.laplacian;
     discretisation.morris_regulariser     = prm.get_double("Morris regulariser");
+    discretisation.gradient_weight        = prm.get("Least-squares weight") == "kernel gradient";
     discretisation.cell_width_factor      = prm.get_integer("Cell width factor");
     discretisation.wall_curvature_correction = prm.get_bool("Wall curvature correction");
     discretisation.single_precision_weights  = prm.get("Pair weight precision") == "single";

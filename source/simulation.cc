@@ -1037,13 +1037,15 @@ namespace veisph
       // The viscous Laplacian's weights are stored only if the PPE uses them;
       // otherwise they are applied to u^n as they are formed.
       if (same_laplacian)
-        operators::compute_corrections(neighbours, laplacian_type, h, parameters.discretisation.morris_regulariser);
+        operators::compute_corrections(neighbours, laplacian_type, h, parameters.discretisation.morris_regulariser,
+                                       nullptr, nullptr, nullptr, parameters.discretisation.gradient_weight);
       else
         {
           // the velocity gradient of u^n (ALE term, polymer update) in the same pass
           candidates.expand_velocity(u_old, u_cand);
           operators::compute_corrections(neighbours, laplacian_type, h, parameters.discretisation.morris_regulariser,
-                                         &u_cand, &lap_u, need_velocity_gradient ? &grad_u : nullptr);
+                                         &u_cand, &lap_u, need_velocity_gradient ? &grad_u : nullptr,
+                                         parameters.discretisation.gradient_weight);
         }
     }
 

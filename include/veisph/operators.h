@@ -49,13 +49,16 @@ namespace veisph
      * @p gradient_of_field as well, also velocity_gradient() of the field in
      * the same pass (bitwise the same). Returns the number of particles
      * whose consistent Laplacian fell back to the Morris form (degenerate
-     * neighbourhood).
+     * neighbourhood). The consistent Laplacian's least-squares weights are
+     * W_ij, or with @p gradient_weight -V W'(r_ij)/r_ij, the stored
+     * NeighbourList::dW (no kernel evaluation; the fit stays exact for
+     * quadratic fields, its errors differ).
      */
     unsigned int
     compute_corrections(NeighbourList &nl, const LaplacianType laplacian, const double h,
                         const double morris_regulariser = 0.01, const std::vector<Vector2> *field = nullptr,
                         std::vector<Vector2> *laplacian_of_field = nullptr,
-                        std::vector<Matrix2> *gradient_of_field = nullptr);
+                        std::vector<Matrix2> *gradient_of_field = nullptr, const bool gradient_weight = false);
 
     /** Morris / Cummins-Rudman Laplacian weight -2 (r.G)/(r^2 + eta h^2) of pair @p k of particle @p i. */
     inline double

@@ -50,6 +50,8 @@ namespace veisph
       double       morris_regulariser     = 0.01;
       unsigned int cell_width_factor      = 0;
       bool         wall_curvature_correction = true;
+      /** 'Least-squares weight = kernel gradient': the consistent Laplacian's fit weighted by -V W'(r)/r. */
+      bool         gradient_weight = false;
       /** Pair weights stored in single precision ('Pair weight precision = single'). */
       bool         single_precision_weights = false;
     } discretisation;
