@@ -131,9 +131,9 @@ namespace veisph
       prm.declare_entry("Least-squares weight", "kernel", Patterns::Selection("kernel|kernel gradient"),
                         "Weights of the consistent Laplacian's least-squares fit: 'kernel', W(r), or 'kernel "
                         "gradient', -V W'(r)/r, which the pairs store already, so that no kernel is evaluated "
-                        "again (Oldroyd-B channel at dx = 1/30: corrections 1.07 -> 0.69 us per particle-step; "
+                        "again (Oldroyd-B channel at dx = 1/30: corrections 1.01 -> 0.65 us per particle-step; "
                         "mean L2 error 5.34e-3 -> 5.42e-3; Newtonian Poiseuille errors about 20% larger, both "
-                        "second order). doc/performance.md, section 9.");
+                        "second order). Needs 'Laplacian = consistent'. doc/performance.md, section 9.");
       prm.declare_entry("Morris regulariser", "0.01", Patterns::Double(0),
                         "eta in L_ij = -2 r.G/(r^2 + eta h^2) of the Morris Laplacian (0.01 in the reference).");
       prm.declare_entry("Wall curvature correction", "true", Patterns::Bool(),
@@ -382,6 +382,9 @@ namespace veisph
     if (discretisation.pressure_laplacian == "consistent" && discretisation.laplacian != "consistent")
       input_error(source, "Discretisation", "Pressure Laplacian",
                   "'consistent' needs 'Laplacian = consistent' (the PPE then uses the viscous term's weights)");
+    if (discretisation.gradient_weight && discretisation.laplacian != "consistent")
+      input_error(source, "Discretisation", "Least-squares weight",
+                  "'kernel gradient' weights the consistent Laplacian's fit; it needs 'Laplacian = consistent'");
     if (!(discretisation.smoothing_length_ratio >= 0.5 && discretisation.smoothing_length_ratio <= 4))
       input_error(source, "Discretisation", "Smoothing length ratio", "must lie in [0.5, 4]");
 

@@ -132,7 +132,8 @@ namespace veisph
     bool                            wall_curvature = false;
     /** 'Time/Scheme = verlet': the step uses the pressure gradient of its start (stored by particles). */
     bool                            verlet = false;
-    /** Each particle's grad p of the last step (wall curvature correction, Verlet). */
+    /** Whether particles store their grad p of the last step (wall curvature correction, Verlet). */
+    bool                            store_pressure_gradient  = false;
     unsigned int                    pressure_gradient_offset = 0;
 
     /** viscosity: the total 1/Re; momentum_viscosity: the predictor's (1/Re, or (beta + alpha_evss)/Re). */
@@ -322,8 +323,9 @@ namespace veisph
           any_wall = any_wall || t == "wall";
         wall_curvature = any_wall;
       }
-    verlet = prm.time.scheme == "verlet";
-    if (wall_curvature || verlet)
+    verlet                  = prm.time.scheme == "verlet";
+    store_pressure_gradient = wall_curvature || verlet;
+    if (store_pressure_gradient)
       pressure_gradient_offset = layout.add("pressure_gradient", 2, true);
     if (viscoelastic)
       conformation_offset = layout.add("conformation", 4, false);
@@ -346,7 +348,7 @@ namespace veisph
         props[pressure_offset]     = 0;
         if (extrapolate_pressure)
           props[previous_pressure_offset] = 0;
-        if (wall_curvature || verlet)
+        if (store_pressure_gradient)
           props[pressure_gradient_offset] = props[pressure_gradient_offset + 1] = 0;
         if (viscoelastic)
           {
@@ -1175,10 +1177,9 @@ namespace veisph
           const Vector2 grad_p_start =
             start_weight == 0 ? Vector2() :
                                 Vector2({props[pressure_gradient_offset], props[pressure_gradient_offset + 1]});
+          // (with start_weight = 0 the Euler step, bitwise: 1 * g = g and x - 0 = x)
           const Vector2 u_new =
-            start_weight == 0 ?
-              Vector2(u_star[i] + dt * (f - grad_p[i])) :
-              Vector2(u_star[i] + dt * (f - (1 - start_weight) * grad_p[i] - start_weight * grad_p_start));
+            u_star[i] + dt * (f - (1 - start_weight) * grad_p[i] - start_weight * grad_p_start);
           if (!(std::isfinite(u_new[0]) && std::isfinite(u_new[1]) && std::isfinite(pressure[i])))
             bad_id = std::min(bad_id, real.id[i]);
           real.position[i] = x_old[i] + 0.5 * dt * (u_old[i] + u_new) + delta_r[i];
@@ -1190,7 +1191,7 @@ namespace veisph
           if (extrapolate_pressure)
             props[previous_pressure_offset] = props[pressure_offset];
           props[pressure_offset]       = pressure[i];
-          if (wall_curvature || verlet)
+          if (store_pressure_gradient)
             {
               props[pressure_gradient_offset]     = grad_p[i][0];
               props[pressure_gradient_offset + 1] = grad_p[i][1];
