@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -54,6 +55,9 @@ namespace veisph
     std::array<unsigned int, 2>               cells{{0, 0}};
     std::array<double, 2>                     cell_width{{0, 0}};
     unsigned int                              lost = 0;
+    /** Ids and properties of the particles lost since the last take_snapshot(). */
+    std::vector<unsigned int>                 lost_id;
+    std::vector<double>                       lost_properties;
     unsigned int                              expected_global = 0;
 
     /** First local index and count of each owned cell (by active cell index). */
@@ -161,8 +165,13 @@ namespace veisph
     impl->handler = std::make_unique<Particles::ParticleHandler<dim>>();
     impl->handler->initialize(impl->triangulation, impl->mapping, impl->layout.n_properties);
     impl->handler->signals.particle_lost.connect(
-      [this](const Particles::ParticleIterator<dim> &, const typename Triangulation<dim>::active_cell_iterator &) {
+      [this](const Particles::ParticleIterator<dim> &particle,
+             const typename Triangulation<dim>::active_cell_iterator &) {
         ++impl->lost;
+        // kept for restore_snapshot(): the handler deletes the particle
+        impl->lost_id.push_back(particle->get_id());
+        const auto props = particle->get_properties();
+        impl->lost_properties.insert(impl->lost_properties.end(), props.begin(), props.end());
       });
   }
 
@@ -211,15 +220,59 @@ namespace veisph
 
 
 
-  void
-  ParticleSystem::take_snapshot(ParticleSnapshot &snapshot) const
+  namespace
   {
+    /** Order-independent hash of (id, properties) of particles, summed over @p ids / @p properties. */
+    std::uint64_t
+    mix(std::uint64_t z)
+    {
+      z += 0x9e3779b97f4a7c15ULL;
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+      return z ^ (z >> 31);
+    }
+
+    std::uint64_t
+    particle_hash(const unsigned int id, const ArrayView<const double> &properties)
+    {
+      std::uint64_t h = mix(id);
+      for (const double p : properties)
+        {
+          std::uint64_t b;
+          std::memcpy(&b, &p, sizeof(b));
+          h = mix(h ^ b);
+        }
+      return h;
+    }
+  } // namespace
+
+
+
+  std::uint64_t
+  ParticleSystem::global_properties_hash() const
+  {
+    std::uint64_t sum = 0;
+    for (const auto &particle : *impl->handler)
+      sum += particle_hash(particle.get_id(), particle.get_properties());
     const unsigned int n_props = impl->layout.n_properties;
-    const unsigned int n       = impl->handler->n_locally_owned_particles();
+    for (unsigned int k = 0; k < impl->lost_id.size(); ++k)
+      sum += particle_hash(impl->lost_id[k],
+                           ArrayView<const double>(impl->lost_properties.data() + std::size_t(k) * n_props, n_props));
+    std::uint64_t total = 0;
+    const int     ierr  = MPI_Allreduce(&sum, &total, 1, MPI_UINT64_T, MPI_SUM, impl->communicator);
+    AssertThrowMPI(ierr);
+    return total;
+  }
+
+
+
+  void
+  ParticleSystem::take_snapshot(ParticleSnapshot &snapshot)
+  {
+    const unsigned int n = impl->handler->n_locally_owned_particles();
     snapshot.cell.resize(n);
     snapshot.id.resize(n);
     snapshot.position.resize(n);
-    snapshot.properties.resize(std::size_t(n) * n_props);
     unsigned int k = 0;
     for (const auto &cell : impl->triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -228,11 +281,14 @@ namespace veisph
             snapshot.cell[k]     = cell->active_cell_index();
             snapshot.id[k]       = particle.get_id();
             snapshot.position[k] = particle.get_location();
-            const auto props     = particle.get_properties();
-            std::copy(props.begin(), props.end(), snapshot.properties.begin() + std::size_t(k) * n_props);
             ++k;
           }
     AssertThrow(k == n, ExcInternalError());
+    impl->lost_id.clear();
+    impl->lost_properties.clear();
+#ifdef DEBUG
+    snapshot.properties_hash = global_properties_hash();
+#endif
   }
 
 
@@ -240,23 +296,105 @@ namespace veisph
   void
   ParticleSystem::restore_snapshot(const ParticleSnapshot &snapshot)
   {
-    std::vector<typename Triangulation<dim>::active_cell_iterator> cells(impl->triangulation.n_active_cells());
-    for (const auto &cell : impl->triangulation.active_cell_iterators())
-      cells[cell->active_cell_index()] = cell;
-    const unsigned int n_props = impl->layout.n_properties;
-    impl->handler->clear_particles();
-    for (unsigned int k = 0; k < snapshot.id.size(); ++k)
+#ifdef DEBUG
+    Assert(global_properties_hash() == snapshot.properties_hash,
+           ExcMessage("restore_snapshot(): the particles' properties changed since the snapshot; the step must "
+                      "scatter new properties only after its last check that may fail."));
+#endif
+    const unsigned int n_snap = snapshot.id.size();
+    // this rank's snapshot entries by id
+    std::vector<unsigned int> by_id(n_snap);
+    for (unsigned int k = 0; k < n_snap; ++k)
+      by_id[k] = k;
+    std::sort(by_id.begin(), by_id.end(), [&](const unsigned int a, const unsigned int b) {
+      return snapshot.id[a] < snapshot.id[b];
+    });
+    const auto find = [&](const unsigned int id) {
+      const auto it = std::lower_bound(by_id.begin(), by_id.end(), id, [&](const unsigned int k, const unsigned int v) {
+        return snapshot.id[k] < v;
+      });
+      return it != by_id.end() && snapshot.id[*it] == id ? *it : numbers::invalid_unsigned_int;
+    };
+
+    // the particles this rank holds: back to their snapshot positions, or
+    // waiting for them from the rank they came from
+    std::vector<char>                            placed(n_snap, 0);
+    std::vector<Particles::ParticleIterator<dim>> arrived;
+    for (auto particle = impl->handler->begin(); particle != impl->handler->end(); ++particle)
       {
-        const auto &cell = cells[snapshot.cell[k]];
-        AssertThrow(cell->is_locally_owned(), ExcMessage("restore_snapshot(): the snapshot's cell is not owned."));
-        const Point2 ref = impl->mapping.transform_real_to_unit_cell(cell, snapshot.position[k]);
-        impl->handler->insert_particle(
-          snapshot.position[k], ref, snapshot.id[k], cell,
-          ArrayView<const double>(snapshot.properties.data() + std::size_t(k) * n_props, n_props));
+        const unsigned int k = find(particle->get_id());
+        if (k == numbers::invalid_unsigned_int)
+          arrived.push_back(particle);
+        else
+          {
+            particle->set_location(snapshot.position[k]);
+            placed[k] = 1;
+          }
       }
-    impl->handler->update_cached_numbers();
-    AssertThrow(impl->handler->n_global_particles() == impl->expected_global,
-                ExcMessage("restore_snapshot(): the snapshot does not hold every particle."));
+    for (const unsigned int id : impl->lost_id)
+      {
+        const unsigned int k = find(id);
+        AssertThrow(k != numbers::invalid_unsigned_int,
+                    ExcMessage("restore_snapshot(): a particle lost on this rank is not in its snapshot."));
+        placed[k] = 1;
+      }
+
+    // the positions of particles that left this rank, to every rank (few: the step moved them one cell at most)
+    std::vector<double> leaving;
+    for (unsigned int k = 0; k < n_snap; ++k)
+      if (!placed[k])
+        {
+          leaving.push_back(snapshot.id[k]);
+          leaving.push_back(snapshot.position[k][0]);
+          leaving.push_back(snapshot.position[k][1]);
+        }
+    const auto all = Utilities::MPI::all_gather(impl->communicator, leaving);
+    if (!arrived.empty())
+      {
+        std::vector<std::pair<unsigned int, Point2>> moved;
+        for (const auto &from_rank : all)
+          for (std::size_t q = 0; q + 2 < from_rank.size(); q += 3)
+            moved.emplace_back(static_cast<unsigned int>(from_rank[q]), Point2(from_rank[q + 1], from_rank[q + 2]));
+        std::sort(moved.begin(), moved.end(),
+                  [](const auto &a, const auto &b) { return a.first < b.first; });
+        for (auto &particle : arrived)
+          {
+            const unsigned int id = particle->get_id();
+            const auto it = std::lower_bound(moved.begin(), moved.end(), id,
+                                             [](const auto &entry, const unsigned int v) { return entry.first < v; });
+            AssertThrow(it != moved.end() && it->first == id,
+                        ExcMessage("restore_snapshot(): no snapshot holds particle " + std::to_string(id) + "."));
+            particle->set_location(it->second);
+          }
+      }
+
+    // the lost particles, with the properties kept when they were lost
+    if (!impl->lost_id.empty())
+      {
+        std::vector<typename Triangulation<dim>::active_cell_iterator> cells(impl->triangulation.n_active_cells());
+        for (const auto &cell : impl->triangulation.active_cell_iterators())
+          cells[cell->active_cell_index()] = cell;
+        const unsigned int n_props = impl->layout.n_properties;
+        for (unsigned int q = 0; q < impl->lost_id.size(); ++q)
+          {
+            const unsigned int k    = find(impl->lost_id[q]);
+            const auto &       cell = cells[snapshot.cell[k]];
+            const Point2       ref  = impl->mapping.transform_real_to_unit_cell(cell, snapshot.position[k]);
+            impl->handler->insert_particle(
+              snapshot.position[k], ref, impl->lost_id[q], cell,
+              ArrayView<const double>(impl->lost_properties.data() + std::size_t(q) * n_props, n_props));
+          }
+        impl->lost_id.clear();
+        impl->lost_properties.clear();
+        impl->handler->update_cached_numbers();
+      }
+
+    // re-bin: every particle is where it was, in its cell and on its rank of the step's start
+    const unsigned int lost_before = impl->lost;
+    impl->handler->sort_particles_into_subdomains_and_cells();
+    AssertThrow(Utilities::MPI::sum(impl->lost - lost_before, impl->communicator) == 0 &&
+                  impl->handler->n_global_particles() == impl->expected_global,
+                ExcMessage("restore_snapshot(): particles were lost while returning to the snapshot."));
   }
 
 
@@ -493,7 +631,7 @@ namespace veisph
 
 
   void
-  ParticleSystem::update_ghosts(std::vector<double> &values, const unsigned int n_components) const
+  ParticleSystem::update_ghosts(double *values, const unsigned int n_components) const
   {
     GridTools::exchange_cell_data_to_ghosts<std::vector<double>, parallel::distributed::Triangulation<dim>>(
       impl->triangulation,
@@ -501,16 +639,15 @@ namespace veisph
         -> std_cxx17::optional<std::vector<double>> {
         const unsigned int c = cell->active_cell_index();
         impl->ghost_statistics.update_bytes_sent += std::size_t(impl->owned_count[c]) * n_components * sizeof(double);
-        return std::vector<double>(values.begin() + std::size_t(impl->owned_first[c]) * n_components,
-                                   values.begin() +
-                                     std::size_t(impl->owned_first[c] + impl->owned_count[c]) * n_components);
+        return std::vector<double>(values + std::size_t(impl->owned_first[c]) * n_components,
+                                   values + std::size_t(impl->owned_first[c] + impl->owned_count[c]) * n_components);
       },
       [&](const typename parallel::distributed::Triangulation<dim>::active_cell_iterator &cell,
           const std::vector<double> &                                                       data) {
         const unsigned int c = cell->active_cell_index();
         AssertThrow(data.size() == std::size_t(impl->ghost_count[c]) * n_components,
                     ExcMessage("Ghost update does not match the gathered ghost layout."));
-        std::copy(data.begin(), data.end(), values.begin() + std::size_t(impl->ghost_first[c]) * n_components);
+        std::copy(data.begin(), data.end(), values + std::size_t(impl->ghost_first[c]) * n_components);
       });
   }
 

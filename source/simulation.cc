@@ -175,7 +175,7 @@ namespace veisph
     std::vector<Vector2> u_old, u_star, u_cand, delta_r, lap_u, grad_p, force_at;
     std::vector<Matrix2> grad_u, stress_real, stress_cand;
     std::vector<Vector2> polymer_force;
-    std::vector<double>  stress_buffer, component_values;
+    std::vector<double>  component_values;
     std::vector<Vector2> component_gradient;
     std::vector<Matrix2> field_real, field_cand;
     std::vector<SymmetricMatrix2> field_shifted;
@@ -185,7 +185,7 @@ namespace veisph
     std::vector<SymmetricMatrix2> field_diffusion;
     bool                 extrapolate_stress = false;
     unsigned int         stress_gradient_offset = 0;
-    std::vector<double>  div_u, pressure, p_cand, ghost_buffer;
+    std::vector<double>  div_u, pressure, p_cand;
     std::vector<Point2>  x_old;
     /** grad C of the shifting (tensile-corrected), formed by NeighbourList::build(). */
     ConcentrationGradient concentration_gradient;
@@ -539,7 +539,7 @@ namespace veisph
     const double       Wi      = phys.weissenberg_number();
     const double       evss    = phys.evss_alpha * Wi / (1 - phys.viscosity_ratio);
     const bool         log_form = phys.formulation == "log";
-    stress_buffer.resize(std::size_t(n_real) * 4);
+    stress_real.resize(n_real);
     // ALE shifting correction: the field (Psi = log A, or A itself) carried
     // to the shifted position, f(x + dr) = f + grad f . dr, with grad f of
     // the step's start values over real particles, ghosts and mirror images
@@ -651,8 +651,7 @@ namespace veisph
         for (unsigned int r = 0; r < dim; ++r)
           for (unsigned int c = 0; c < dim; ++c)
             phi[r][c] = tau[r][c] - evss * (grad_u[i][r][c] + grad_u[i][c][r]);
-        for (unsigned int q = 0; q < 4; ++q)
-          stress_buffer[4 * i + q] = phi[q / 2][q % 2];
+        stress_real[i] = phi;
       }
     max_trace      = Utilities::MPI::max(trace_max, communicator);
     min_eigenvalue = Utilities::MPI::min(eig_min, communicator);
@@ -668,11 +667,9 @@ namespace veisph
                                ". Reduce the time step or use 'Conformation formulation = log'.");
         throw RunFailure(message.str());
       }
-    particles->update_ghosts(stress_buffer, 4);
-    stress_real.resize(n_real);
-    for (unsigned int i = 0; i < n_real; ++i)
-      for (unsigned int q = 0; q < 4; ++q)
-        stress_real[i][q / 2][q % 2] = stress_buffer[4 * i + q];
+    // (a Matrix2 is its four components [0][0], [0][1], [1][0], [1][1] in a row)
+    static_assert(sizeof(Matrix2) == 4 * sizeof(double), "Matrix2 must hold exactly its four components");
+    particles->update_ghosts(reinterpret_cast<double *>(stress_real.data()), 4);
     if (extrapolate_stress)
       {
         // mirrors carry the Taylor extension tau_src + grad tau_src . (x_m - x_src)
@@ -1116,15 +1113,8 @@ namespace veisph
           if (ale)
             u_star[i] += grad_u[i] * delta_r[i];
         }
-      ghost_buffer.resize(std::size_t(n_real) * 2);
-      for (unsigned int i = 0; i < n_local; ++i)
-        {
-          ghost_buffer[2 * i]     = u_star[i][0];
-          ghost_buffer[2 * i + 1] = u_star[i][1];
-        }
-      particles->update_ghosts(ghost_buffer, 2);
-      for (unsigned int i = n_local; i < n_real; ++i)
-        u_star[i] = Vector2({ghost_buffer[2 * i], ghost_buffer[2 * i + 1]});
+      static_assert(sizeof(Vector2) == 2 * sizeof(double), "Vector2 must hold exactly its two components");
+      particles->update_ghosts(reinterpret_cast<double *>(u_star.data()), 2);
       candidates.expand_velocity(u_star, u_cand);
       operators::divergence(neighbours, u_cand, div_u);
       for (unsigned int i = 0; i < n_local; ++i)

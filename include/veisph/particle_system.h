@@ -10,6 +10,7 @@
 #include <veisph/types.h>
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -63,15 +64,20 @@ namespace veisph
   };
 
   /**
-   * A copy of the locally owned particles as the ParticleHandler holds them
-   * (cell, id, position, properties), to return to after a failed step.
+   * Where the locally owned particles were at the start of a step (cell,
+   * id, position), to return to after a failed step. It holds no
+   * properties: a step must leave the particle handler's properties as
+   * they were until its last check that may fail (Simulation::advance()
+   * scatters the new ones after them), and particles lost meanwhile keep
+   * theirs in the ParticleSystem. 24 bytes per particle.
    */
   struct ParticleSnapshot
   {
     std::vector<unsigned int> cell;
     std::vector<unsigned int> id;
     std::vector<Point2>       position;
-    std::vector<double>       properties;
+    /** Hash of the owned particles' properties (formed in debug builds only), to check the contract above. */
+    std::uint64_t properties_hash = 0;
   };
 
   /**
@@ -147,7 +153,18 @@ namespace veisph
      * @p n_components doubles per particle (the owned part is sent).
      */
     void
-    update_ghosts(std::vector<double> &values, const unsigned int n_components) const;
+    update_ghosts(std::vector<double> &values, const unsigned int n_components) const
+    {
+      update_ghosts(values.data(), n_components);
+    }
+
+    /**
+     * As above, for @p values of n_components doubles per real particle
+     * held elsewhere (e.g. an array of Vector2 or Matrix2, whose components
+     * are contiguous).
+     */
+    void
+    update_ghosts(double *values, const unsigned int n_components) const;
 
     /** Write positions and properties of the owned particles (same order as gather()). */
     void
@@ -173,17 +190,30 @@ namespace veisph
     void
     load(const std::string &file_base);
 
-    /** Copy the owned particles as they are now into @p snapshot. */
+    /**
+     * Record where the owned particles are now in @p snapshot, and start
+     * keeping the properties of particles lost from here on.
+     */
     void
-    take_snapshot(ParticleSnapshot &snapshot) const;
+    take_snapshot(ParticleSnapshot &snapshot);
 
     /**
-     * Put the particles back to @p snapshot (taken on this rank, on the
-     * same mesh partition; particles that moved to other ranks since are
-     * returned by those ranks' snapshots). Call gather() afterwards.
+     * Move the particles back to @p snapshot (taken on this rank, on the
+     * same mesh partition; a particle that moved to another rank since
+     * gets its position from this rank's snapshot through an exchange),
+     * re-insert the particles lost since, and re-bin. Collective. Call
+     * gather() afterwards.
      */
     void
     restore_snapshot(const ParticleSnapshot &snapshot);
+
+    /**
+     * Sum over all ranks of a hash of every particle's id and properties
+     * (the particles lost since the last take_snapshot() included); the same
+     * for the same particles in any order or partition. Collective.
+     */
+    std::uint64_t
+    global_properties_hash() const;
 
     /**
      * Write solution-NNNNN.h5 with parallel HDF5 (one file for all ranks;

@@ -4,6 +4,7 @@
 #                extrapolated initial guess, velocity-Verlet and Euler steps)
 #   other_ranks  a checkpoint resumed on a different number of ranks agrees to the solver tolerance
 #   failure      a failing run stops cleanly with a final output and a checkpoint of its last good state
+#                (Oldroyd-B channel; Taylor-Green, whose particles change rank in the failing step)
 #   repeat       the same case twice on the same ranks: identical (determinism)
 #   bad_resume   resuming from a missing or mismatching checkpoint is rejected before the run
 SET(_driver ${CMAKE_CURRENT_SOURCE_DIR}/check_checkpoint.sh)
@@ -20,6 +21,8 @@ FOREACH(_n 1 2)
            ${CMAKE_CURRENT_SOURCE_DIR}/taylor_green_verlet.prm)
   ADD_TEST(NAME checkpoint/other_ranks.mpirun=${_n} COMMAND bash ${_driver} other_ranks $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
   ADD_TEST(NAME checkpoint/failure.mpirun=${_n} COMMAND bash ${_driver} failure $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
+  ADD_TEST(NAME checkpoint/failure_taylor_green.mpirun=${_n} COMMAND bash ${_driver} failure $<TARGET_FILE:veisph> ${_n}
+           ${CMAKE_CURRENT_SOURCE_DIR}/taylor_green_failure.prm)
   ADD_TEST(NAME checkpoint/repeat.mpirun=${_n} COMMAND bash ${_driver} repeat $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
   ADD_TEST(NAME checkpoint/bad_resume.mpirun=${_n} COMMAND bash ${_driver} bad_resume $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
 ENDFOREACH()
@@ -31,6 +34,7 @@ SET_TESTS_PROPERTIES(
   checkpoint/restart_euler.mpirun=1 checkpoint/restart_euler.mpirun=2
   checkpoint/other_ranks.mpirun=1 checkpoint/other_ranks.mpirun=2
   checkpoint/failure.mpirun=1 checkpoint/failure.mpirun=2
+  checkpoint/failure_taylor_green.mpirun=1 checkpoint/failure_taylor_green.mpirun=2
   checkpoint/bad_resume.mpirun=1 checkpoint/bad_resume.mpirun=2
   checkpoint/repeat.mpirun=1 checkpoint/repeat.mpirun=2
   PROPERTIES LABELS "checkpoint" TIMEOUT 600)
