@@ -89,9 +89,9 @@ namespace veisph
                         const bool gradient_weight)
     {
       const unsigned int n = nl.n_particles();
-      // the weights of a row are formed in a scratch row (double precision);
-      // they go into NeighbourList::L, or (with a field to apply them to)
-      // are used at once and dropped
+      // the weights of a row are formed in a scratch row (double precision)
+      // and go into NeighbourList::L; with a field to apply them to, none
+      // are formed (the sums below)
       const bool fused = field != nullptr;
       std::size_t longest = 0;
       for (unsigned int i = 0; i < n; ++i)
@@ -116,6 +116,8 @@ namespace veisph
       unsigned int       n_fallback = 0;
       const double       eta_h2 = morris_regulariser * h * h;
       const double       inv_h  = 1.0 / h;
+      const bool         consistent = laplacian == LaplacianType::consistent;
+      const bool         with_gradient = fused && gradient_of_field != nullptr;
       for (unsigned int i = 0; i < n; ++i)
         {
           const std::size_t b = nl.start[i], e = nl.start[i + 1];
@@ -123,11 +125,24 @@ namespace veisph
           // Bonet-Lok: M = -sum G (x) r ; B = M^{-1}. In the same pass, for
           // the consistent Laplacian, the weighted least-squares matrix in
           // scaled offsets z = (x_j - x_i)/h: phi_j - phi_i ~ d . theta,
-          // d = (zx, zy, zx^2/2, zx zy, zy^2/2), weights W (kept in L until
-          // the Laplacian weights replace them below)
-          const bool consistent = laplacian == LaplacianType::consistent;
+          // d = (zx, zy, zx^2/2, zx zy, zy^2/2), weights w (kept in L until
+          // the Laplacian weights replace them below). Applied to a field
+          // (fused), everything is formed in this one pass over the pairs:
+          // with L_k = w_k (s . d_k)/h^2 and s = M^{-1} (0, 0, 1, 0, 1),
+          // sum_k L_k du_k = s . (sum_k w_k d_k du_k)/h^2, so only the
+          // moments b = sum_k w_k d_k (x) du_k are summed; and the velocity
+          // gradient sum_k du_k (x) B G_k = H B^T with H = sum_k du_k (x) G_k.
           double     m00 = 0, m01 = 0, m10 = 0, m11 = 0;
           double     M[5][5] = {};
+          double     moments[5][2] = {};
+          Matrix2    H;
+          Vector2    morris_sum;
+          const Vector2 fi = fused ? (*field)[i] : Vector2();
+          // the least-squares weights W(r) first, in a loop of their own: the
+          // kernel call would make the accumulators below spill around it
+          if (consistent && !gradient_weight)
+            for (std::size_t k = b; k < e; ++k)
+              L[k] = nl.kernel_value(nl.offset(i, k));
           for (std::size_t k = b; k < e; ++k)
             {
               const Vector2 r = nl.offset(i, k);
@@ -136,17 +151,31 @@ namespace veisph
               m01 -= G[0] * r[1];
               m10 -= G[1] * r[0];
               m11 -= G[1] * r[1];
+              const Vector2 du = fused ? Vector2((*field)[nl.neighbour[k]] - fi) : Vector2();
+              if (with_gradient)
+                add_outer_product(H, du, G);
               if (consistent)
                 {
                   const double zx = -r[0] * inv_h, zy = -r[1] * inv_h;
                   const double d[5] = {zx, zy, 0.5 * zx * zx, zx * zy, 0.5 * zy * zy};
-                  // (dW = V W'(r)/r <= 0 is stored; W(r) would be evaluated again)
-                  const double w    = gradient_weight ? -double(nl.dW[k]) : nl.kernel_value(r);
-                  L[k]              = w;
+                  // (dW = V W'(r)/r <= 0 is stored; W(r) is evaluated again)
+                  const double w    = gradient_weight ? -double(nl.dW[k]) : L[k];
+                  if (!fused)
+                    L[k] = w;
                   for (unsigned int p = 0; p < 5; ++p)
-                    for (unsigned int q = 0; q <= p; ++q)
-                      M[p][q] += w * d[p] * d[q];
+                    {
+                      const double wd = w * d[p];
+                      for (unsigned int q = 0; q <= p; ++q)
+                        M[p][q] += wd * d[q];
+                      if (fused)
+                        {
+                          moments[p][0] += wd * du[0];
+                          moments[p][1] += wd * du[1];
+                        }
+                    }
                 }
+              else if (fused)
+                morris_sum += morris_weight(nl, i, k, eta_h2) * du;
             }
           const double det = m00 * m11 - m01 * m10;
           Matrix2      B;
@@ -161,8 +190,9 @@ namespace veisph
             B = identity_matrix();
           nl.B[i] = B;
 
-          bool use_morris = (laplacian == LaplacianType::morris);
-          if (!use_morris)
+          bool    use_morris = !consistent;
+          Vector2 lap;
+          if (consistent)
             {
               for (unsigned int p = 0; p < 5; ++p)
                 for (unsigned int q = p + 1; q < 5; ++q)
@@ -172,49 +202,53 @@ namespace veisph
               if (solve_spd5(M, sel, s))
                 {
                   const double scale = inv_h * inv_h;
-                  for (std::size_t k = b; k < e; ++k)
-                    {
-                      const Vector2 r  = nl.offset(i, k);
-                      const double zx = -r[0] * inv_h, zy = -r[1] * inv_h;
-                      const double dots = s[0] * zx + s[1] * zy + s[2] * 0.5 * zx * zx + s[3] * zx * zy +
-                                          s[4] * 0.5 * zy * zy;
-                      L[k] = scale * L[k] * dots;
-                    }
+                  if (fused)
+                    for (unsigned int p = 0; p < 5; ++p)
+                      {
+                        lap[0] += scale * s[p] * moments[p][0];
+                        lap[1] += scale * s[p] * moments[p][1];
+                      }
+                  else
+                    for (std::size_t k = b; k < e; ++k)
+                      {
+                        const Vector2 r  = nl.offset(i, k);
+                        const double zx = -r[0] * inv_h, zy = -r[1] * inv_h;
+                        const double dots = s[0] * zx + s[1] * zy + s[2] * 0.5 * zx * zx + s[3] * zx * zy +
+                                            s[4] * 0.5 * zy * zy;
+                        L[k] = scale * L[k] * dots;
+                      }
                 }
               else
                 {
+                  // degenerate neighbourhood: the Morris form
                   use_morris = true;
                   ++n_fallback;
+                  if (fused)
+                    for (std::size_t k = b; k < e; ++k)
+                      morris_sum += morris_weight(nl, i, k, eta_h2) * ((*field)[nl.neighbour[k]] - fi);
                 }
             }
-          if (use_morris)
-            for (std::size_t k = b; k < e; ++k)
-              L[k] = morris_weight(nl, i, k, eta_h2);
           if (fused)
             {
-              // as laplacian(): sum_k L_k (f_j - f_i) in pair order (and as
-              // velocity_gradient(): sum_k (f_j - f_i) (x) B G_k)
-              Vector2 sum;
-              if (gradient_of_field == nullptr)
-                for (std::size_t k = b; k < e; ++k)
-                  sum += L[k] * ((*field)[nl.neighbour[k]] - (*field)[i]);
-              else
+              (*laplacian_of_field)[i] = use_morris ? morris_sum : lap;
+              if (with_gradient)
                 {
+                  // g_ac = sum_e H_ae B_ce
                   Matrix2 g;
-                  for (std::size_t k = b; k < e; ++k)
-                    {
-                      const Vector2 du = (*field)[nl.neighbour[k]] - (*field)[i];
-                      sum += L[k] * du;
-                      const Vector2 gc = B * nl.gradient(i, k);
-                      add_outer_product(g, du, gc);
-                    }
+                  for (unsigned int a = 0; a < dim; ++a)
+                    for (unsigned int c = 0; c < dim; ++c)
+                      g[a][c] = H[a][0] * B[c][0] + H[a][1] * B[c][1];
                   (*gradient_of_field)[i] = g;
                 }
-              (*laplacian_of_field)[i] = sum;
             }
           else
-            for (std::size_t k = b; k < e; ++k)
-              nl.L.set(k, L[k]);
+            {
+              if (use_morris)
+                for (std::size_t k = b; k < e; ++k)
+                  L[k] = morris_weight(nl, i, k, eta_h2);
+              for (std::size_t k = b; k < e; ++k)
+                nl.L.set(k, L[k]);
+            }
         }
       return n_fallback;
     }

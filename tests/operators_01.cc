@@ -529,6 +529,51 @@ namespace
           std::cout << std::endl;
         }
   }
+
+
+  /**
+   * compute_corrections() applied to a field (the fused path of the channels: one pass over the
+   * pairs, the Laplacian from the least-squares moments, the gradient as H B^T) against the stored
+   * weights applied by laplacian() and velocity_gradient(): the same to round-off.
+   */
+  void
+  test_fused_corrections()
+  {
+    std::cout << "* Corrections applied to a field in the same pass, against the stored weights" << std::endl;
+    const auto u = [](const Point2 &p) {
+      return Vector2({std::sin(3 * p[0]) * std::cos(2 * p[1]) + p[1] * p[1], p[0] * p[0] - p[1] * p[1] * p[1]});
+    };
+    const Cloud    cloud = lattice(20, 0.2);
+    const Geometry g     = channel(0.5, 0);
+    for (const LaplacianType type : {LaplacianType::consistent, LaplacianType::morris})
+      for (const bool gradient_weight : {false, true})
+        {
+          if (type == LaplacianType::morris && gradient_weight)
+            continue;
+          Discretisation d(cloud, &g, Kernel::Type::quintic, type);
+          operators::compute_corrections(d.neighbours, type, d.h, 0.01, nullptr, nullptr, nullptr, gradient_weight);
+          const std::vector<Vector2> field = d.sample_vector(u);
+          std::vector<Vector2>       lap_stored, lap_fused;
+          std::vector<Matrix2>       grad_stored, grad_fused;
+          operators::laplacian(d.neighbours, field, lap_stored);
+          operators::velocity_gradient(d.neighbours, field, grad_stored);
+          operators::compute_corrections(d.neighbours, type, d.h, 0.01, &field, &lap_fused, &grad_fused,
+                                         gradient_weight);
+          double lap_scale = 0, lap_diff = 0, grad_scale = 0, grad_diff = 0;
+          for (unsigned int i = 0; i < d.neighbours.n_particles(); ++i)
+            {
+              lap_scale  = std::max(lap_scale, lap_stored[i].norm());
+              lap_diff   = std::max(lap_diff, (lap_fused[i] - lap_stored[i]).norm());
+              grad_scale = std::max(grad_scale, grad_stored[i].norm());
+              grad_diff  = std::max(grad_diff, (grad_fused[i] - grad_stored[i]).norm());
+            }
+          std::cout << (type == LaplacianType::morris ? "morris" : gradient_weight ? "consistent, weights -V W'/r" :
+                                                                                     "consistent, weights W")
+                    << ", perturbed channel lattice with mirrors (" << d.neighbours.n_particles()
+                    << " particles): Laplacian " << verdict(lap_diff / lap_scale, 1e-12) << ", velocity gradient "
+                    << verdict(grad_diff / grad_scale, 1e-12) << std::endl;
+        }
+  }
 } // namespace
 
 
@@ -540,5 +585,6 @@ main()
   test_linear_exactness();
   test_consistent_laplacian();
   test_morris_laplacian();
+  test_fused_corrections();
   return 0;
 }

@@ -43,11 +43,15 @@ namespace veisph
      * NeighbourList::B), Gc_ij = B_i G_ij (formed by the operators below),
      * so that sum_j (phi_j - phi_i) Gc_ij is exact for linear phi. Also fills
      * the Laplacian weights L_ij, or, if @p field is given, applies them to
-     * it at once (@p laplacian_of_field = <lap field>, bitwise as laplacian()
-     * would give) and stores no weights (NeighbourList::L is released: 8
-     * bytes per pair saved when nothing else needs them); with
-     * @p gradient_of_field as well, also velocity_gradient() of the field in
-     * the same pass (bitwise the same). Returns the number of particles
+     * it at once (@p laplacian_of_field = <lap field>, as laplacian() would
+     * give to round-off) and stores no weights (NeighbourList::L is
+     * released: 8 bytes per pair saved when nothing else needs them); with
+     * @p gradient_of_field as well, also velocity_gradient() of the field.
+     * Applied to a field, everything is formed in one pass over the pairs
+     * (the consistent Laplacian from the least-squares moments
+     * sum_j w_ij d_ij (x) (f_j - f_i), the gradient as
+     * (sum_j (f_j - f_i) (x) G_ij) B_i^T), so the sums are ordered
+     * differently from laplacian() and velocity_gradient(). Returns the number of particles
      * whose consistent Laplacian fell back to the Morris form (degenerate
      * neighbourhood). The consistent Laplacian's least-squares weights are
      * W_ij, or with @p gradient_weight -V W'(r_ij)/r_ij, the stored
