@@ -90,8 +90,8 @@ namespace veisph
     {
       const unsigned int n = nl.n_particles();
       // the weights of a row are formed in a scratch row (double precision)
-      // and go into NeighbourList::L; with a field to apply them to, none
-      // are formed (the sums below)
+      // and go into NeighbourList::L; with a field to apply them to, the
+      // row holds only the least-squares weights W (the sums below)
       const bool fused = field != nullptr;
       std::size_t longest = 0;
       for (unsigned int i = 0; i < n; ++i)

@@ -331,13 +331,19 @@ namespace veisph
             placed[k] = 1;
           }
       }
+    // (the checks below are made collectively: a rank that threw alone
+    // would leave the others waiting in the next exchange)
+    unsigned int unknown = 0;
     for (const unsigned int id : impl->lost_id)
       {
         const unsigned int k = find(id);
-        AssertThrow(k != numbers::invalid_unsigned_int,
-                    ExcMessage("restore_snapshot(): a particle lost on this rank is not in its snapshot."));
-        placed[k] = 1;
+        if (k == numbers::invalid_unsigned_int)
+          ++unknown;
+        else
+          placed[k] = 1;
       }
+    AssertThrow(Utilities::MPI::sum(unknown, impl->communicator) == 0,
+                ExcMessage("restore_snapshot(): a particle lost on a rank is not in that rank's snapshot."));
 
     // the positions of particles that left this rank, to every rank (few: the step moved them one cell at most)
     std::vector<double> leaving;
@@ -362,11 +368,14 @@ namespace veisph
             const unsigned int id = particle->get_id();
             const auto it = std::lower_bound(moved.begin(), moved.end(), id,
                                              [](const auto &entry, const unsigned int v) { return entry.first < v; });
-            AssertThrow(it != moved.end() && it->first == id,
-                        ExcMessage("restore_snapshot(): no snapshot holds particle " + std::to_string(id) + "."));
-            particle->set_location(it->second);
+            if (it != moved.end() && it->first == id)
+              particle->set_location(it->second);
+            else
+              ++unknown;
           }
       }
+    AssertThrow(Utilities::MPI::sum(unknown, impl->communicator) == 0,
+                ExcMessage("restore_snapshot(): a particle that arrived on a rank is in no rank's snapshot."));
 
     // the lost particles, with the properties kept when they were lost
     if (!impl->lost_id.empty())
@@ -386,8 +395,9 @@ namespace veisph
           }
         impl->lost_id.clear();
         impl->lost_properties.clear();
-        impl->handler->update_cached_numbers();
       }
+    // (collective: on every rank, whether it re-inserted particles or not)
+    impl->handler->update_cached_numbers();
 
     // re-bin: every particle is where it was, in its cell and on its rank of the step's start
     const unsigned int lost_before = impl->lost;
@@ -841,6 +851,14 @@ namespace veisph
   ParticleSystem::n_cells() const
   {
     return impl->cells;
+  }
+
+
+
+  std::array<double, 2>
+  ParticleSystem::cell_width() const
+  {
+    return impl->cell_width;
   }
 
 

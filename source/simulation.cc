@@ -966,6 +966,13 @@ namespace veisph
       TimerOutput::Scope scope(*timer, "sort and ghosts");
       std::vector<Point2> &x = real.position;
       x.resize(real.n_local);
+      // the largest move in units of the background cell width: deal.II's
+      // sort drops a particle that lands beyond the neighbouring cells
+      // without a trace, so such a step must stop before it. (Half a cell:
+      // the handler placed the particle at the last step's r*, which the
+      // projection and the shifting moved a little since.)
+      const auto cell = particles->cell_width();
+      double     cells_moved = 0;
       for (unsigned int i = 0; i < real.n_local; ++i)
         {
           const double *props = &real.properties[std::size_t(i) * np];
@@ -974,6 +981,18 @@ namespace veisph
           if (start_weight != 0)
             d += 0.5 * dt * dt * start_acceleration(x[i], props);
           x[i] += d;
+          cells_moved = std::max(cells_moved, std::max(std::abs(d[0]) / cell[0], std::abs(d[1]) / cell[1]));
+        }
+      cells_moved = Utilities::MPI::max(cells_moved, communicator);
+      if (!(cells_moved < 0.5))
+        {
+          std::ostringstream message;
+          message << "A particle would move " << cells_moved << " background cells (width " << cell[0] << " x "
+                  << cell[1] << "; at most 0.5 are allowed) in step " << step + 1 << ", t = " << t_new
+                  << " (dt = " << dt
+                  << "): the time step is too long for the particle speeds (subsection Time: 'CFL coefficient', "
+                     "'Viscous coefficient', 'Maximum time step').";
+          throw RunFailure(message.str());
         }
       reflect_escapees(x);
       real.properties.resize(std::size_t(real.n_local) * np);

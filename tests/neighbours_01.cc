@@ -2,6 +2,8 @@
 // Checks the parallel neighbour search (ParticleSystem ghosts, mirrors, periodic images, NeighbourList) against a
 // brute force over all particles of all ranks, their periodic copies and mirrors: periodic box, channel (exact and
 // perturbed lattices), closed box (corners). The output, including a hash of the list order, is rank-independent.
+// Also ParticleSystem::restore_snapshot() after a failed sort in which particles changed rank and one left the
+// mesh: every particle must be back where it was, with its properties.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
@@ -12,6 +14,7 @@
 #include <veisph/mirrors.h>
 #include <veisph/neighbour_list.h>
 #include <veisph/particle_system.h>
+#include <veisph/run_failure.h>
 
 #include <algorithm>
 #include <cmath>
@@ -239,6 +242,95 @@ namespace
                   << ", order hash " << (total_hash % 1000000007ull) << std::endl;
       }
   }
+
+
+  /** (id, x, y, properties) of every particle of every rank, ordered by id. */
+  std::vector<std::vector<double>>
+  all_particles(ParticleSystem &particles, RealParticles &real)
+  {
+    particles.gather(real);
+    const unsigned int  np = real.properties.size() / std::max(1u, real.size());
+    std::vector<double> mine;
+    for (unsigned int i = 0; i < real.n_local; ++i)
+      {
+        mine.insert(mine.end(), {double(real.id[i]), real.position[i][0], real.position[i][1]});
+        mine.insert(mine.end(), real.properties.begin() + std::size_t(i) * np,
+                    real.properties.begin() + std::size_t(i + 1) * np);
+      }
+    std::vector<std::vector<double>> rows;
+    for (const auto &v : dealii::Utilities::MPI::all_gather(MPI_COMM_WORLD, mine))
+      for (std::size_t k = 0; k + 3 + np <= v.size(); k += 3 + np)
+        rows.emplace_back(v.begin() + k, v.begin() + k + 3 + np);
+    std::sort(rows.begin(), rows.end());
+    return rows;
+  }
+
+
+
+  void
+  test_restore()
+  {
+    const MPI_Comm     comm = MPI_COMM_WORLD;
+    const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
+    std::vector<std::function<double(const Point2 &, const double)>> speeds(4, constant_speed(0));
+    const Case     c{"channel", {PatchType::wall, PatchType::periodic, PatchType::wall, PatchType::periodic}, {0, 4, 0, 2}, 0.0};
+    const Geometry geometry(c.nodes(), c.types, c.partners, speeds, {}, "test");
+    PropertyLayout layout;
+    layout.add("velocity", 2, true);
+    ParticleSystem particles(comm, geometry, dx, support, 0, layout, "test");
+    particles.create_lattice([&](const Point2 &x) { return geometry.in_fluid(x, 0.25 * dx); },
+                             [](const Point2 &x, double *p) {
+                               p[0] = std::sin(7 * x[0]);
+                               p[1] = std::cos(5 * x[1]);
+                             });
+    particles.sort();
+    RealParticles real;
+    const auto    before = all_particles(particles, real);
+
+    // a step that moves every particle 0.6 dx along the channel (those near a
+    // partition boundary change rank) and particle 0 out of the mesh
+    ParticleSnapshot snapshot;
+    particles.take_snapshot(snapshot);
+    std::vector<unsigned int> owned_before(real.id.begin(), real.id.begin() + real.n_local);
+    std::sort(owned_before.begin(), owned_before.end());
+    std::vector<Point2> x(real.position.begin(), real.position.begin() + real.n_local);
+    for (unsigned int i = 0; i < real.n_local; ++i)
+      {
+        x[i][0] += 0.6 * dx;
+        if (real.id[i] == 0)
+          x[i][1] = -5.0;
+      }
+    particles.scatter(x, std::vector<double>(real.properties.begin(),
+                                             real.properties.begin() + std::size_t(real.n_local) * 2));
+    bool failed = false;
+    try
+      {
+        particles.sort();
+      }
+    catch (const RunFailure &)
+      {
+        failed = true;
+      }
+    const unsigned int lost       = particles.n_lost_particles();
+    const unsigned int after_sort = particles.n_global_particles();
+    unsigned int       arrived    = 0;
+    {
+      RealParticles moved;
+      particles.gather(moved);
+      for (unsigned int i = 0; i < moved.n_local; ++i)
+        arrived += std::binary_search(owned_before.begin(), owned_before.end(), moved.id[i]) ? 0 : 1;
+      arrived = dealii::Utilities::MPI::sum(arrived, comm);
+    }
+    particles.restore_snapshot(snapshot);
+    const auto after = all_particles(particles, real);
+    if (rank == 0)
+      std::cout << "* restore_snapshot() after a failed sort" << std::endl
+                << "sort failed: " << (failed ? "yes" : "no") << ", lost " << lost << ", particles after the sort "
+                << after_sort << " of " << before.size() << ", changed rank " << (arrived > 0 ? "some" : "none")
+                << std::endl
+                << "after the restore: " << after.size() << " particles, ids, positions and properties as before: "
+                << (after == before ? "yes" : "no") << std::endl;
+  }
 } // namespace
 
 
@@ -255,6 +347,7 @@ main(int argc, char **argv)
       run({"channel y = 0, 1 periodic in x, lattice", {wall, periodic, wall, periodic}, {0, 4, 0, 2}, 0.0});
       run({"channel y = 0, 1 periodic in x, perturbed lattice (0.2 dx)", {wall, periodic, wall, periodic}, {0, 4, 0, 2}, 0.2});
       run({"closed box of four walls, perturbed lattice (0.2 dx)", {wall, wall, wall, wall}, {0, 0, 0, 0}, 0.2});
+      test_restore();
     }
   catch (const std::exception &e)
     {

@@ -47,11 +47,14 @@ namespace veisph
      * give to round-off) and stores no weights (NeighbourList::L is
      * released: 8 bytes per pair saved when nothing else needs them); with
      * @p gradient_of_field as well, also velocity_gradient() of the field.
-     * Applied to a field, everything is formed in one pass over the pairs
+     * Applied to a field, the sums are formed in one pass over the pairs
      * (the consistent Laplacian from the least-squares moments
      * sum_j w_ij d_ij (x) (f_j - f_i), the gradient as
-     * (sum_j (f_j - f_i) (x) G_ij) B_i^T), so the sums are ordered
-     * differently from laplacian() and velocity_gradient(). Returns the number of particles
+     * (sum_j (f_j - f_i) (x) G_ij) B_i^T; the weights W_ij, if used, are
+     * evaluated in a loop of their own before it, and a Morris fallback
+     * takes a second pass), so they are ordered differently from
+     * laplacian() and velocity_gradient() and agree with them to round-off
+     * (times the condition of the least-squares matrix). Returns the number of particles
      * whose consistent Laplacian fell back to the Morris form (degenerate
      * neighbourhood). The consistent Laplacian's least-squares weights are
      * W_ij, or with @p gradient_weight -V W'(r_ij)/r_ij, the stored

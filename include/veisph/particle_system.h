@@ -191,8 +191,10 @@ namespace veisph
     load(const std::string &file_base);
 
     /**
-     * Record where the owned particles are now in @p snapshot, and start
-     * keeping the properties of particles lost from here on.
+     * Record where the owned particles are now in @p snapshot, and forget
+     * the particles lost before (the ParticleSystem keeps the id and the
+     * properties of every particle the handler loses, for
+     * restore_snapshot()).
      */
     void
     take_snapshot(ParticleSnapshot &snapshot);
@@ -252,6 +254,10 @@ namespace veisph
     /** Number of background cells in x and y, and the cell widths. */
     std::array<unsigned int, 2>
     n_cells() const;
+
+    /** Width of the background cells in x and y (at least the kernel support). */
+    std::array<double, 2>
+    cell_width() const;
 
     const MPI_Comm &
     get_communicator() const;
