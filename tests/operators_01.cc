@@ -559,18 +559,22 @@ namespace
           operators::velocity_gradient(d.neighbours, field, grad_stored);
           operators::compute_corrections(d.neighbours, type, d.h, 0.01, &field, &lap_fused, &grad_fused,
                                          gradient_weight);
+          // and without the gradient (a channel without the ALE term)
+          std::vector<Vector2> lap_only;
+          operators::compute_corrections(d.neighbours, type, d.h, 0.01, &field, &lap_only, nullptr, gradient_weight);
           double lap_scale = 0, lap_diff = 0, grad_scale = 0, grad_diff = 0;
           for (unsigned int i = 0; i < d.neighbours.n_particles(); ++i)
             {
               lap_scale  = std::max(lap_scale, lap_stored[i].norm());
-              lap_diff   = std::max(lap_diff, (lap_fused[i] - lap_stored[i]).norm());
+              lap_diff   = std::max({lap_diff, (lap_fused[i] - lap_stored[i]).norm(), (lap_only[i] - lap_stored[i]).norm()});
               grad_scale = std::max(grad_scale, grad_stored[i].norm());
               grad_diff  = std::max(grad_diff, (grad_fused[i] - grad_stored[i]).norm());
             }
           std::cout << (type == LaplacianType::morris ? "morris" : gradient_weight ? "consistent, weights -V W'/r" :
                                                                                      "consistent, weights W")
                     << ", perturbed channel lattice with mirrors (" << d.neighbours.n_particles()
-                    << " particles): Laplacian " << verdict(lap_diff / lap_scale, 1e-12) << ", velocity gradient "
+                    << " particles): Laplacian (with and without the gradient) " << verdict(lap_diff / lap_scale, 1e-12)
+                    << ", velocity gradient "
                     << verdict(grad_diff / grad_scale, 1e-12) << std::endl;
         }
   }
