@@ -214,7 +214,10 @@ namespace veisph
                         "Boundary polygon nodes 'x,y ; x,y ; ...', counter-clockwise; patch k runs from node k to "
                         "node k+1 (the last patch closes the polygon).");
       prm.declare_entry("Patch types", "wall, periodic, wall, periodic",
-                        Patterns::List(Patterns::Selection("wall|periodic|open")), "Type of each patch.");
+                        Patterns::List(Patterns::Selection("wall|periodic|open")),
+                        "Type of each patch: wall (mirror particles, no slip with the patch velocity), periodic "
+                        "(with its partner), or open (reserved for free surfaces and inflow/outflow; not implemented "
+                        "yet and rejected).");
       prm.declare_entry("Periodic partners", "0, 4, 0, 2", Patterns::List(Patterns::Integer(0)),
                         "For each patch, the number (1-based) of its periodic partner patch; 0 for non-periodic patches.");
       prm.declare_entry("Patch velocities", "0; 0; 0; 0", Patterns::Anything(),
@@ -455,6 +458,13 @@ namespace veisph
         }
     }
     prm.leave_subsection();
+    for (unsigned int k = 0; k < geometry.patch_types.size(); ++k)
+      if (geometry.patch_types[k] == "open")
+        input_error(source, "Geometry", "Patch types",
+                    "patch " + std::to_string(k + 1) +
+                      " is 'open', but open patches (free surfaces, inflow, outflow) are not implemented yet: "
+                      "the pressure Poisson equation has no condition there and cannot be solved. Use 'wall' "
+                      "or 'periodic'");
     for (unsigned int k = 0; k < geometry.patch_velocities.size(); ++k)
       check_expression(geometry.patch_velocities[k], 1, source, "Geometry",
                        "Patch velocities", " of patch " + std::to_string(k + 1));
@@ -484,9 +494,6 @@ namespace veisph
                    "morris')";
           if (!geometry.circles.empty())
             return "the mirrors of circles are not reflections, so the operator is not symmetric";
-          if (std::find(geometry.patch_types.begin(), geometry.patch_types.end(), "open") !=
-              geometry.patch_types.end())
-            return "the free-surface rows of open patches are not symmetric";
           if (pressure_solver.preconditioner != "jacobi")
             return "it is implemented with the Jacobi preconditioner only";
           if (pressure_solver.null_space != "mean")
