@@ -276,13 +276,20 @@ def write_csv(rows, path):
             writer.writerow([_cell(row.get(name)) for name in columns])
 
 
-def kept_rows(path, series):
-    """Rows of an existing results CSV whose (case, series label) is not being re-run."""
+def kept_rows(path, series, replaced):
+    """Rows of an existing results CSV to keep as they are (text, unchanged).
+
+    A row is kept unless its (case, series label) is being re-run, or, with
+    --no-run, unless its (case, series label, nx) was re-analysed now: a
+    re-analysis whose run directory is gone keeps the row it had.
+    """
     if not Path(path).exists():
         return []
     with open(path, newline="") as stream:
         return [row for row in csv.DictReader(stream)
-                if (row["case"], row["laplacian"]) not in series]
+                if (row["case"], row["laplacian"]) not in series
+                or (replaced is not None
+                    and (row["case"], row["laplacian"], row["nx"]) not in replaced)]
 
 
 def _numeric(row):
@@ -404,7 +411,8 @@ def main():
     parser.add_argument("--label", default="",
                         help="suffix of the series name for runs with --set")
     parser.add_argument("--no-run", action="store_true",
-                        help="re-analyse existing run directories in --workdir")
+                        help="re-analyse existing run directories in --workdir (rows whose "
+                             "directory is gone stay as they are in the CSV)")
     args = parser.parse_args()
 
     cases = [case.strip() for case in args.cases.split(",") if case.strip()]
@@ -424,13 +432,27 @@ def main():
         if rows:
             print(markdown_table(case, rows) + "\n")
     series = {(row["case"], row["laplacian"]) for row in all_rows}
-    kept = [_numeric(row) for row in kept_rows(results / "newtonian_convergence.csv", series)]
+    replaced = ({(row["case"], row["laplacian"], str(row["nx"])) for row in all_rows}
+                if args.no_run else None)
+    kept_text = kept_rows(results / "newtonian_convergence.csv", series, replaced)
+    kept = [_numeric(row) for row in kept_text]
     # charts show every series of a case: the ones run now and the kept ones
     for case in cases:
         rows = [row for row in kept + all_rows if row["case"] == case]
         if rows:
             chart(case, rows, results / CASES[case]["chart"])
-    write_csv(kept + all_rows, results / "newtonian_convergence.csv")
+    # the kept rows as they were read, so that their numbers are not
+    # re-formatted; every row where it was in the file, new ones at the end
+    csv_path = results / "newtonian_convergence.csv"
+    position = {}
+    if csv_path.exists():
+        with open(csv_path, newline="") as stream:
+            for index, row in enumerate(csv.DictReader(stream)):
+                position.setdefault((row["case"], row["laplacian"], str(row["nx"])), index)
+    out = kept_text + all_rows
+    out.sort(key=lambda row: position.get((row["case"], row["laplacian"], str(row["nx"])),
+                                          len(position)))
+    write_csv(out, csv_path)
     if failures:
         print(f"{failures} run(s) failed", file=sys.stderr)
     return 1 if failures else 0
