@@ -577,6 +577,31 @@ namespace
                     << ", velocity gradient "
                     << verdict(grad_diff / grad_scale, 1e-12) << std::endl;
         }
+
+    // particles on one line: every least-squares matrix is singular, so every particle falls back to
+    // the Morris form (in the fused pass a second pass over its pairs)
+    Cloud line;
+    line.dx = 1.0 / 20;
+    for (unsigned int i = 0; i < 20; ++i)
+      {
+        line.x.emplace_back((i + 0.5) * line.dx, 0.5);
+        line.id.push_back(i);
+      }
+    Discretisation             d(line, nullptr, Kernel::Type::quintic, LaplacianType::consistent);
+    const std::vector<Vector2> field = d.sample_vector(u);
+    std::vector<Vector2>       lap_stored, lap_fused;
+    operators::laplacian(d.neighbours, field, lap_stored);
+    const unsigned int fused_fallbacks =
+      operators::compute_corrections(d.neighbours, LaplacianType::consistent, d.h, 0.01, &field, &lap_fused, nullptr);
+    double lap_scale = 0, lap_diff = 0;
+    for (unsigned int i = 0; i < d.neighbours.n_particles(); ++i)
+      {
+        lap_scale = std::max(lap_scale, lap_stored[i].norm());
+        lap_diff  = std::max(lap_diff, (lap_fused[i] - lap_stored[i]).norm());
+      }
+    std::cout << "consistent on a line of " << line.x.size() << " particles: fallbacks to Morris " << d.n_fallback
+              << " stored, " << fused_fallbacks << " fused; Laplacian " << verdict(lap_diff / lap_scale, 1e-12)
+              << std::endl;
   }
 } // namespace
 
