@@ -14,12 +14,12 @@
 #include <deal.II/particles/data_out.h>
 #include <deal.II/particles/particle_handler.h>
 
+#include <veisph/hash.h>
 #include <veisph/particle_system.h>
 #include <veisph/run_failure.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -222,26 +222,13 @@ namespace veisph
 
   namespace
   {
-    /** Order-independent hash of (id, properties) of particles, summed over @p ids / @p properties. */
-    std::uint64_t
-    mix(std::uint64_t z)
-    {
-      z += 0x9e3779b97f4a7c15ULL;
-      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-      return z ^ (z >> 31);
-    }
-
+    /** Hash of one particle's id and properties (summed over particles: order-independent). */
     std::uint64_t
     particle_hash(const unsigned int id, const ArrayView<const double> &properties)
     {
-      std::uint64_t h = mix(id);
+      std::uint64_t h = hash_mix(id);
       for (const double p : properties)
-        {
-          std::uint64_t b;
-          std::memcpy(&b, &p, sizeof(b));
-          h = mix(h ^ b);
-        }
+        h = hash_mix(h ^ hash_bits(p));
       return h;
     }
   } // namespace
@@ -400,10 +387,7 @@ namespace veisph
     impl->handler->update_cached_numbers();
 
     // re-bin: every particle is where it was, in its cell and on its rank of the step's start
-    const unsigned int lost_before = impl->lost;
-    impl->handler->sort_particles_into_subdomains_and_cells();
-    AssertThrow(Utilities::MPI::sum(impl->lost - lost_before, impl->communicator) == 0 &&
-                  impl->handler->n_global_particles() == impl->expected_global,
+    AssertThrow(sort_into_cells() == 0 && impl->handler->n_global_particles() == impl->expected_global,
                 ExcMessage("restore_snapshot(): particles were lost while returning to the snapshot."));
   }
 
@@ -472,12 +456,20 @@ namespace veisph
 
 
 
-  void
-  ParticleSystem::sort()
+  unsigned int
+  ParticleSystem::sort_into_cells()
   {
     const unsigned int lost_before = impl->lost;
     impl->handler->sort_particles_into_subdomains_and_cells();
-    const unsigned int lost_now = Utilities::MPI::sum(impl->lost - lost_before, impl->communicator);
+    return Utilities::MPI::sum(impl->lost - lost_before, impl->communicator);
+  }
+
+
+
+  void
+  ParticleSystem::sort()
+  {
+    const unsigned int lost_now = sort_into_cells();
     const unsigned int n        = impl->handler->n_global_particles();
     // lost_now and n are global: every rank decides alike
     if (lost_now != 0 || n != impl->expected_global)

@@ -14,6 +14,7 @@
 #include <veisph/conformation.h>
 #include <veisph/constitutive_model.h>
 #include <veisph/geometry.h>
+#include <veisph/hash.h>
 #include <veisph/kernel.h>
 #include <veisph/mirrors.h>
 #include <veisph/neighbour_list.h>
@@ -25,7 +26,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -667,9 +667,7 @@ namespace veisph
                                ". Reduce the time step or use 'Conformation formulation = log'.");
         throw RunFailure(message.str());
       }
-    // (a Matrix2 is its four components [0][0], [0][1], [1][0], [1][1] in a row)
-    static_assert(sizeof(Matrix2) == 4 * sizeof(double), "Matrix2 must hold exactly its four components");
-    particles->update_ghosts(reinterpret_cast<double *>(stress_real.data()), 4);
+    particles->update_ghosts(stress_real);
     if (extrapolate_stress)
       {
         // mirrors carry the Taylor extension tau_src + grad tau_src . (x_m - x_src)
@@ -911,26 +909,15 @@ namespace veisph
   std::uint64_t
   Simulation::Implementation::state_hash() const
   {
-    const auto mix = [](std::uint64_t z) {
-      z += 0x9e3779b97f4a7c15ULL;
-      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-      return z ^ (z >> 31);
-    };
-    const auto bits = [](const double x) {
-      std::uint64_t b;
-      std::memcpy(&b, &x, sizeof(b));
-      return b;
-    };
     const unsigned int np  = layout.n_properties;
     std::uint64_t      sum = 0;
     for (unsigned int i = 0; i < real.n_local; ++i)
       {
-        std::uint64_t h = mix(real.id[i]);
-        h               = mix(h ^ bits(real.position[i][0]));
-        h               = mix(h ^ bits(real.position[i][1]));
+        std::uint64_t h = hash_mix(real.id[i]);
+        h               = hash_mix(h ^ hash_bits(real.position[i][0]));
+        h               = hash_mix(h ^ hash_bits(real.position[i][1]));
         for (unsigned int q = 0; q < np; ++q)
-          h = mix(h ^ bits(real.properties[std::size_t(i) * np + q]));
+          h = hash_mix(h ^ hash_bits(real.properties[std::size_t(i) * np + q]));
         sum += h; // order-independent
       }
     std::uint64_t total = 0;
@@ -1132,8 +1119,7 @@ namespace veisph
           if (ale)
             u_star[i] += grad_u[i] * delta_r[i];
         }
-      static_assert(sizeof(Vector2) == 2 * sizeof(double), "Vector2 must hold exactly its two components");
-      particles->update_ghosts(reinterpret_cast<double *>(u_star.data()), 2);
+      particles->update_ghosts(u_star);
       candidates.expand_velocity(u_star, u_cand);
       operators::divergence(neighbours, u_cand, div_u);
       for (unsigned int i = 0; i < n_local; ++i)

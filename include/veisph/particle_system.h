@@ -166,6 +166,22 @@ namespace veisph
     void
     update_ghosts(double *values, const unsigned int n_components) const;
 
+    /** As above, for a vector per real particle, exchanged in place. */
+    void
+    update_ghosts(std::vector<Vector2> &values) const
+    {
+      static_assert(sizeof(Vector2) == dim * sizeof(double), "a Vector2 must be exactly its components");
+      update_ghosts(reinterpret_cast<double *>(values.data()), dim);
+    }
+
+    /** As above, for a 2x2 tensor per real particle ([0][0], [0][1], [1][0], [1][1]), exchanged in place. */
+    void
+    update_ghosts(std::vector<Matrix2> &values) const
+    {
+      static_assert(sizeof(Matrix2) == dim * dim * sizeof(double), "a Matrix2 must be exactly its components");
+      update_ghosts(reinterpret_cast<double *>(values.data()), dim * dim);
+    }
+
     /** Write positions and properties of the owned particles (same order as gather()). */
     void
     scatter(const std::vector<Point2> &positions, const std::vector<double> &properties);
@@ -263,6 +279,10 @@ namespace veisph
     get_communicator() const;
 
   private:
+    /** deal.II's sort into cells and ranks; returns the number of particles lost in it on all ranks (collective). */
+    unsigned int
+    sort_into_cells();
+
     /** Repartition with the stored cell weights. */
     void
     repartition();
