@@ -24,6 +24,7 @@
 #include <veisph/run_failure.h>
 #include <veisph/simulation.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -98,6 +99,13 @@ namespace veisph
     bool checkpoint_due();
     /** Order-independent 64-bit hash of ids, positions and properties of all particles. */
     std::uint64_t state_hash() const;
+    /**
+     * One order-independent hash per named field ("position" first, then
+     * the PropertyLayout fields sorted by name), each over the ids and that
+     * field's values of all particles: the same whatever the order of the
+     * fields in the layout or of the particles on the ranks. Collective.
+     */
+    std::vector<std::pair<std::string, std::uint64_t>> field_hashes() const;
     /** Wall time of the run, including the time before a resume. */
     double wall_time() const
     {
@@ -928,6 +936,38 @@ namespace veisph
 
 
 
+  std::vector<std::pair<std::string, std::uint64_t>>
+  Simulation::Implementation::field_hashes() const
+  {
+    const unsigned int np = layout.n_properties;
+    std::vector<std::pair<std::string, std::pair<unsigned int, unsigned int>>> fields; // name, (offset, components)
+    for (const auto &f : layout.fields)
+      fields.push_back({f.name, {f.offset, f.n_components}});
+    std::sort(fields.begin(), fields.end());
+    std::vector<std::uint64_t> sums(fields.size() + 1, 0);
+    for (unsigned int i = 0; i < real.n_local; ++i)
+      {
+        const std::uint64_t id = hash_mix(real.id[i]);
+        sums[0] += hash_mix(hash_mix(id ^ hash_bits(real.position[i][0])) ^ hash_bits(real.position[i][1]));
+        for (unsigned int f = 0; f < fields.size(); ++f)
+          {
+            std::uint64_t h = id;
+            for (unsigned int q = 0; q < fields[f].second.second; ++q)
+              h = hash_mix(h ^ hash_bits(real.properties[std::size_t(i) * np + fields[f].second.first + q]));
+            sums[f + 1] += h;
+          }
+      }
+    std::vector<std::uint64_t> totals(sums.size());
+    const int ierr = MPI_Allreduce(sums.data(), totals.data(), sums.size(), MPI_UINT64_T, MPI_SUM, communicator);
+    AssertThrowMPI(ierr);
+    std::vector<std::pair<std::string, std::uint64_t>> result{{"position", totals[0]}};
+    for (unsigned int f = 0; f < fields.size(); ++f)
+      result.emplace_back(fields[f].first, totals[f + 1]);
+    return result;
+  }
+
+
+
   void
   Simulation::Implementation::advance()
   {
@@ -1430,7 +1470,8 @@ namespace veisph
       }
     if (checkpointing && prm.checkpoint.at_end && s.last_checkpoint_step != s.step)
       s.write_checkpoint();
-    const std::uint64_t hash = s.state_hash();
+    const std::uint64_t hash   = s.state_hash();
+    const auto          hashes = s.field_hashes();
     if (prm.output.test_mode)
       s.pcout << "finished: " << s.step << " steps to t = " << s.time << std::endl;
     else
@@ -1471,7 +1512,10 @@ namespace veisph
                 << "steps," << s.step << '\n'
                 << "particles," << s.particles->n_global_particles() << '\n'
                 << "wall_seconds," << s.wall_time() << '\n'
-                << "state_hash," << std::hex << hash << std::dec << '\n'
+                << "state_hash," << std::hex << hash << std::dec << '\n';
+        for (const auto &h : hashes)
+          summary << "field_hash_" << h.first << ',' << std::hex << h.second << std::dec << '\n';
+        summary
                 << "peak_rss_bytes_sum_over_ranks," << peak_rss_sum << '\n'
                 << "peak_rss_bytes_max_rank," << peak_rss_max << '\n'
                 << "rebalances," << s.n_rebalances << '\n'
