@@ -7,9 +7,9 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
-#include <veisph/parameters.h>
-#include <veisph/run_failure.h>
-#include <veisph/simulation.h>
+#include <veisph/simulation/parameters.h>
+#include <veisph/core/run_failure.h>
+#include <veisph/simulation/simulation.h>
 
 #include <chrono>
 #include <fstream>

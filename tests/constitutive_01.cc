@@ -7,8 +7,8 @@
 // relaxation against an RK4 reference, robustness to stiff steps and over-stretched FENE states, and simple-shear
 // steady states (Oldroyd-B analytic; the other models against the steady equations).
 
-#include <veisph/conformation.h>
-#include <veisph/constitutive_model.h>
+#include <veisph/rheology/conformation.h>
+#include <veisph/rheology/constitutive_model.h>
 
 #include <algorithm>
 #include <cctype>

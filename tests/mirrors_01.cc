@@ -3,9 +3,9 @@
 // (moving lid) and a doubly periodic box: counts per kind, every candidate's position, velocity map and pressure
 // offset against the rules of mirrors.h re-derived here, no coinciding candidates, no mirror inside the fluid.
 
-#include <veisph/candidates.h>
-#include <veisph/geometry.h>
-#include <veisph/mirrors.h>
+#include <veisph/boundary/candidates.h>
+#include <veisph/boundary/geometry.h>
+#include <veisph/boundary/mirrors.h>
 
 #include <algorithm>
 #include <cmath>

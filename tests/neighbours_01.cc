@@ -8,13 +8,13 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
-#include <veisph/candidates.h>
-#include <veisph/geometry.h>
-#include <veisph/kernel.h>
-#include <veisph/mirrors.h>
-#include <veisph/neighbour_list.h>
-#include <veisph/particle_system.h>
-#include <veisph/run_failure.h>
+#include <veisph/boundary/candidates.h>
+#include <veisph/boundary/geometry.h>
+#include <veisph/sph/kernel.h>
+#include <veisph/boundary/mirrors.h>
+#include <veisph/sph/neighbour_list.h>
+#include <veisph/particles/particle_system.h>
+#include <veisph/core/run_failure.h>
 
 #include <algorithm>
 #include <cmath>

@@ -3,12 +3,12 @@
 // corrected gradient/divergence exact for linear fields (interior, next to channel walls, perturbed), consistent
 // Laplacian exact for quadratics and of order 2, Morris Laplacian's constant bias and its 1/dx error when perturbed.
 
-#include <veisph/candidates.h>
-#include <veisph/geometry.h>
-#include <veisph/kernel.h>
-#include <veisph/mirrors.h>
-#include <veisph/neighbour_list.h>
-#include <veisph/operators.h>
+#include <veisph/boundary/candidates.h>
+#include <veisph/boundary/geometry.h>
+#include <veisph/sph/kernel.h>
+#include <veisph/boundary/mirrors.h>
+#include <veisph/sph/neighbour_list.h>
+#include <veisph/sph/operators.h>
 
 #include <algorithm>
 #include <cmath>

@@ -13,8 +13,8 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
-#include <veisph/parameters.h>
-#include <veisph/simulation.h>
+#include <veisph/simulation/parameters.h>
+#include <veisph/simulation/simulation.h>
 
 #include <cmath>
 #include <iostream>
