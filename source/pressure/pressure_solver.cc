@@ -91,7 +91,7 @@ namespace veisph
   struct PressureSolver::Implementation
   {
     MPI_Comm                         communicator;
-    Parameters::PressureSolver       parameters;
+    PressureSolverParameters         parameters;
     TrilinosWrappers::SparseMatrix   matrix;
     InterleavedRowOperator           matrix_operator;
     MatrixFreeLaplacian              matrix_free_operator;
@@ -128,7 +128,7 @@ namespace veisph
 
 
 
-  PressureSolver::PressureSolver(const MPI_Comm comm, const Parameters::PressureSolver &parameters)
+  PressureSolver::PressureSolver(const MPI_Comm comm, const PressureSolverParameters &parameters)
     : impl(std::make_unique<Implementation>())
   {
     impl->communicator = comm;
@@ -160,7 +160,7 @@ namespace veisph
     // shifted to p = 0 there ('mean').
     // (AMG always pins: ML's coarse levels need a regular matrix.)
     const bool fix_mean =
-      pin && impl->parameters.null_space == "mean" && impl->parameters.preconditioner != "amg";
+      pin && impl->parameters.null_space == NullSpace::mean && impl->parameters.preconditioner != Preconditioner::amg;
     unsigned int local_min = std::numeric_limits<unsigned int>::max();
     for (unsigned int i = 0; i < n_local; ++i)
       local_min = std::min(local_min, ids[i]);
@@ -173,7 +173,7 @@ namespace veisph
       Implementation &   d      = *impl;
       const unsigned int n_real = rows.size();
       d.rhs_values.resize(n_local);
-      const bool use_matrix = !d.parameters.matrix_free || d.parameters.preconditioner == "amg";
+      const bool use_matrix = !d.parameters.matrix_free || d.parameters.preconditioner == Preconditioner::amg;
 
       // the vectors (and any matrix) follow the row partition
       // (decided together: the reinit below is collective, and another
@@ -206,7 +206,7 @@ namespace veisph
       // with Jacobi a superset is allowed (a stored zero changes neither the
       // products, which Epetra and the operator above sum in storage order,
       // nor the diagonal).
-      const bool superset_allowed = d.parameters.preconditioner != "amg";
+      const bool superset_allowed = d.parameters.preconditioner != Preconditioner::amg;
       const auto fill_values      = [&]() -> bool {
         const Epetra_CrsMatrix &A = d.matrix.trilinos_matrix();
         int *                   ptr;
@@ -367,7 +367,7 @@ namespace veisph
     {
       TimerOutput::Scope scope(timer, "pressure solve");
       const double       b_norm = impl->rhs.l2_norm();
-      if (impl->parameters.initial_guess == "zero")
+      if (impl->parameters.initial_guess == InitialGuess::zero)
         impl->solution = 0;
       if (b_norm == 0)
         {
@@ -433,7 +433,7 @@ namespace veisph
           const double target = d.parameters.tolerance * b_norm;
           const auto   run    = [&](SolverControl &control) {
             const auto solve = [&](const auto &preconditioner) {
-              if (d.parameters.method == "cg")
+              if (d.parameters.method == KrylovMethod::cg)
                 {
                   // symmetric operator (checked with the parameters)
                   SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
@@ -446,7 +446,7 @@ namespace veisph
                   bicgstab.solve(system_operator, d.solution, d.rhs, preconditioner);
                 }
             };
-            if (d.parameters.preconditioner == "amg")
+            if (d.parameters.preconditioner == Preconditioner::amg)
               {
                 TrilinosWrappers::PreconditionAMG::AdditionalData data;
                 data.elliptic              = true;
@@ -469,7 +469,7 @@ namespace veisph
                 else if (control.last_step() > std::max(2 * d.amg_fresh_iterations, d.amg_fresh_iterations + 10))
                   d.amg_stale = true;
               }
-            else if (d.parameters.matrix_free && d.parameters.method == "cg")
+            else if (d.parameters.matrix_free && d.parameters.method == KrylovMethod::cg)
               {
                 // fused vector operations (jacobi_cg.h); the same iteration as SolverCG
                 const JacobiCgResult cg = d.jacobi_cg.solve(d.matrix_free_operator, fix_mean ? sigma : 0.0, n_global,

@@ -2,7 +2,9 @@
 // Copyright (C) 2026 the veisph authors
 
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/parameter_handler.h>
 
+#include <veisph/core/input_error.h>
 #include <veisph/rheology/constitutive_model.h>
 
 #include <cmath>
@@ -10,6 +12,9 @@
 
 namespace veisph
 {
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+
   namespace
   {
     const SymmetricMatrix2 identity = dealii::unit_symmetric_tensor<dim>();
@@ -130,47 +135,47 @@ namespace veisph
 
 
 
-  ConstitutiveModel::Type
-  ConstitutiveModel::parse_type(const std::string &name)
+  const Selection<ConstitutiveModel::Type> ConstitutiveModel::type_names{{"newtonian", Type::newtonian},
+                                                                         {"oldroyd b", Type::oldroyd_b},
+                                                                         {"fene-p", Type::fene_p},
+                                                                         {"fene-cr", Type::fene_cr},
+                                                                         {"linear ptt", Type::linear_ptt},
+                                                                         {"exponential ptt", Type::exponential_ptt},
+                                                                         {"giesekus", Type::giesekus}};
+
+
+
+  void
+  ConstitutiveModel::declare_parameters(ParameterHandler &prm)
   {
-    for (const Type type : {Type::newtonian, Type::oldroyd_b, Type::fene_p, Type::fene_cr, Type::linear_ptt,
-                            Type::exponential_ptt, Type::giesekus})
-      if (name == ConstitutiveModel::name(type))
-        return type;
-    AssertThrow(false, dealii::ExcMessage("Unknown constitutive model <" + name + ">; allowed: " + pattern_names()));
-    return Type::newtonian;
+    prm.enter_subsection("Physics");
+    {
+      prm.declare_entry("Constitutive model", "newtonian", Patterns::Selection(type_names.pattern()),
+                        "Constitutive model (VEISPH description, Table I). A Newtonian scene uses the total "
+                        "viscosity 1/Re and stores no conformation tensor.");
+      prm.declare_entry("FENE L2", "100", Patterns::Double(0),
+                        "Extensibility L^2 of FENE-P and FENE-CR; must be > 2 (tr A = 2 at rest in 2D).");
+      prm.declare_entry("PTT epsilon", "0.25", Patterns::Double(0), "Nonlinearity epsilon >= 0 of the PTT models.");
+      prm.declare_entry("Giesekus alpha", "0.1", Patterns::Double(0, 0.5), "Mobility alpha of Giesekus, 0 < alpha <= 0.5.");
+    }
+    prm.leave_subsection();
   }
 
 
 
-  std::string
-  ConstitutiveModel::pattern_names()
+  ConstitutiveModel
+  ConstitutiveModel::parse_parameters(ParameterHandler &prm, const std::string &source)
   {
-    return "newtonian|oldroyd b|fene-p|fene-cr|linear ptt|exponential ptt|giesekus";
-  }
-
-
-
-  std::string
-  ConstitutiveModel::name(const Type type)
-  {
-    switch (type)
-      {
-        case Type::newtonian:
-          return "newtonian";
-        case Type::oldroyd_b:
-          return "oldroyd b";
-        case Type::fene_p:
-          return "fene-p";
-        case Type::fene_cr:
-          return "fene-cr";
-        case Type::linear_ptt:
-          return "linear ptt";
-        case Type::exponential_ptt:
-          return "exponential ptt";
-        case Type::giesekus:
-          return "giesekus";
-      }
-    return "";
+    prm.enter_subsection("Physics");
+    const Type   type    = type_names.parse(prm.get("Constitutive model"));
+    const double L2      = prm.get_double("FENE L2");
+    const double epsilon = prm.get_double("PTT epsilon");
+    const double alpha   = prm.get_double("Giesekus alpha");
+    prm.leave_subsection();
+    if ((type == Type::fene_p || type == Type::fene_cr) && !(L2 > 2))
+      input_error(source, "Physics", "FENE L2", "must be > 2 (tr A = 2 at rest), got " + std::to_string(L2));
+    if (type == Type::giesekus && !(alpha > 0))
+      input_error(source, "Physics", "Giesekus alpha", "must satisfy 0 < alpha <= 0.5");
+    return ConstitutiveModel(type, L2, epsilon, alpha);
   }
 } // namespace veisph

@@ -74,7 +74,7 @@ namespace veisph
       , rank(Utilities::MPI::this_mpi_process(comm))
       , pcout(std::cout, rank == 0)
       , parameters(prm)
-      , kernel(Kernel::parse_type(prm.discretisation.kernel),
+      , kernel(prm.discretisation.kernel,
                prm.discretisation.smoothing_length_ratio * prm.discretisation.particle_spacing)
       , pressure_solver(comm, prm.pressure_solver)
     {}
@@ -247,15 +247,14 @@ namespace veisph
     h               = kernel.smoothing_length();
     volume          = dx * dx;
     viscosity       = 1.0 / prm.physics.reynolds_number();
-    model           = ConstitutiveModel(ConstitutiveModel::parse_type(prm.physics.model), prm.physics.fene_L2,
-                              prm.physics.ptt_epsilon, prm.physics.giesekus_alpha);
+    model           = prm.rheology.model;
     viscoelastic    = model.is_viscoelastic();
     momentum_viscosity =
-      viscoelastic ? (prm.physics.viscosity_ratio + prm.physics.evss_alpha) / prm.physics.reynolds_number() : viscosity;
+      viscoelastic ? (prm.physics.viscosity_ratio + prm.rheology.evss_alpha) / prm.physics.reynolds_number() : viscosity;
     if (viscoelastic)
       polymer_coefficient = (1 - prm.physics.viscosity_ratio) /
                             (prm.physics.reynolds_number() * prm.physics.weissenberg_number());
-    laplacian_type  = operators::parse_laplacian(prm.discretisation.laplacian);
+    laplacian_type  = prm.discretisation.laplacian;
     same_laplacian  = prm.discretisation.pressure_laplacian == prm.discretisation.laplacian;
 
     body_force       = make_function(prm.physics.body_force, 2);
@@ -267,9 +266,6 @@ namespace veisph
       force_value          = Vector2({body_force->value(Point2(), 0), body_force->value(Point2(), 1)});
     }
 
-    std::vector<PatchType> types;
-    for (const auto &t : prm.geometry.patch_types)
-      types.push_back(t == "wall" ? PatchType::wall : t == "periodic" ? PatchType::periodic : PatchType::open);
     std::vector<std::function<double(const Point2 &, const double)>> velocities;
     for (const auto &expression : prm.geometry.patch_velocities)
       {
@@ -283,7 +279,7 @@ namespace veisph
     std::vector<Circle> circles;
     for (const auto &c : prm.geometry.circles)
       circles.push_back(Circle{Point2(c[0], c[1]), c[2], c[3]});
-    geometry = std::make_unique<Geometry>(prm.geometry.nodes, types, prm.geometry.periodic_partners, velocities,
+    geometry = std::make_unique<Geometry>(prm.geometry.nodes, prm.geometry.patch_types, prm.geometry.periodic_partners, velocities,
                                           circles, prm.source);
     geometry->check_resolution(kernel.support_radius(), dx);
 
@@ -319,25 +315,22 @@ namespace veisph
 
     velocity_offset = layout.add("velocity", 2, true);
     pressure_offset = layout.add("pressure", 1, false);
-    extrapolate_pressure = prm.pressure_solver.initial_guess == "extrapolated";
+    extrapolate_pressure = prm.pressure_solver.initial_guess == InitialGuess::extrapolated;
     if (extrapolate_pressure)
       previous_pressure_offset = layout.add("previous_pressure", 1, false);
     neighbours.set_single_precision(prm.discretisation.single_precision_weights);
     wall_curvature  = prm.discretisation.wall_curvature_correction;
     if (wall_curvature)
       {
-        bool any_wall = false;
-        for (const auto &t : prm.geometry.patch_types)
-          any_wall = any_wall || t == "wall";
-        wall_curvature = any_wall;
+        wall_curvature = prm.geometry.has_walls();
       }
-    verlet                  = prm.time.scheme == "verlet";
+    verlet                  = prm.time.scheme == TimeScheme::verlet;
     store_pressure_gradient = wall_curvature || verlet;
     if (store_pressure_gradient)
       pressure_gradient_offset = layout.add("pressure_gradient", 2, true);
     if (viscoelastic)
       conformation_offset = layout.add("conformation", 4, false);
-    extrapolate_stress = viscoelastic && prm.physics.mirror_stress == "extrapolate";
+    extrapolate_stress = viscoelastic && prm.rheology.mirror_stress == MirrorStress::extrapolate;
     if (extrapolate_stress)
       stress_gradient_offset = layout.add("stress_gradient", 8, false);
 
@@ -381,14 +374,14 @@ namespace veisph
     if (!prm.output.test_mode)
       pcout << " on " << Utilities::MPI::n_mpi_processes(communicator) << " rank(s)";
     pcout << ", background cells " << cells[0] << " x " << cells[1] << "\n"
-          << "  dx = " << dx << ", h = " << h << " (" << prm.discretisation.kernel << " kernel, support "
-          << kernel.support_radius() << "), Laplacian " << prm.discretisation.laplacian << " (pressure: " << prm.discretisation.pressure_laplacian
+          << "  dx = " << dx << ", h = " << h << " (" << Kernel::type_names.name(prm.discretisation.kernel) << " kernel, support "
+          << kernel.support_radius() << "), Laplacian " << operators::laplacian_names.name(prm.discretisation.laplacian) << " (pressure: " << operators::laplacian_names.name(prm.discretisation.pressure_laplacian)
           << ")\n"
           << "  Re = " << prm.physics.reynolds_number() << ", Wi = " << prm.physics.weissenberg_number()
-          << ", beta = " << prm.physics.viscosity_ratio << ", model " << prm.physics.model
+          << ", beta = " << prm.physics.viscosity_ratio << ", model " << ConstitutiveModel::name(prm.rheology.model.type())
           << " (kinematic viscosity " << viscosity;
     if (viscoelastic)
-      pcout << ", solvent " << momentum_viscosity << ", " << prm.physics.formulation << " conformation";
+      pcout << ", solvent " << momentum_viscosity << ", " << conformation_formulation_names.name(prm.rheology.formulation) << " conformation";
     pcout << ")\n"
           << "  output in " << dir << std::endl;
 
@@ -399,7 +392,7 @@ namespace veisph
                       "mirrors,wall_seconds"
                    << (viscoelastic ? ",max_trace,min_eigenvalue" : "") << "\n";
         statistics.flush();
-        if (prm.output.reference_solution != "none")
+        if (prm.output.reference_solution != ReferenceSolution::none)
           {
             errors.open(dir + "/errors.csv");
             errors << "time,velocity_l2_error,velocity_linf_error,kinetic_energy,kinetic_energy_exact\n";
@@ -455,7 +448,7 @@ namespace veisph
                                                      parameters.physics.weissenberg_number()));
         dt = std::min(dt, t.elastic_coefficient * h / wave);
         // the explicit conformation diffusion: the viscous limit with kappa
-        const double kappa = parameters.physics.conformation_diffusivity;
+        const double kappa = parameters.rheology.conformation_diffusivity;
         if (kappa > 0)
           dt = std::min(dt, t.viscous_coefficient * h * h / kappa);
       }
@@ -543,10 +536,10 @@ namespace veisph
     const unsigned int np      = layout.n_properties;
     const unsigned int n_local = real.n_local;
     const unsigned int n_real  = real.size();
-    const auto &       phys    = parameters.physics;
-    const double       Wi      = phys.weissenberg_number();
-    const double       evss    = phys.evss_alpha * Wi / (1 - phys.viscosity_ratio);
-    const bool         log_form = phys.formulation == "log";
+    const auto &       phys    = parameters.rheology;
+    const double       Wi      = parameters.physics.weissenberg_number();
+    const double       evss    = phys.evss_alpha * Wi / (1 - parameters.physics.viscosity_ratio);
+    const bool         log_form = phys.formulation == ConformationFormulation::log;
     stress_real.resize(n_real);
     // ALE shifting correction: the field (Psi = log A, or A itself) carried
     // to the shifted position, f(x + dr) = f + grad f . dr, with grad f of
@@ -667,7 +660,7 @@ namespace veisph
     if (bad_id != std::numeric_limits<unsigned int>::max())
       {
         std::ostringstream message;
-        message << "the conformation tensor lost positive definiteness or blew up (" << phys.formulation
+        message << "the conformation tensor lost positive definiteness or blew up (" << conformation_formulation_names.name(phys.formulation)
                 << " formulation) at step " << step + 1 << ", t = " << time + dt << ": first at particle id "
                 << bad_id << "; min eigenvalue " << min_eigenvalue << ", max tr A " << max_trace
                 << (log_form ? ". Reduce the time step (subsection Time: 'Elastic coefficient', 'CFL coefficient') "
@@ -695,7 +688,7 @@ namespace veisph
               stress_cand[c][q / 2][q % 2] += gradient_of[2 * q] * offset[0] + gradient_of[2 * q + 1] * offset[1];
           }
       }
-    else if (parameters.physics.mirror_stress == "copy")
+    else if (parameters.rheology.mirror_stress == MirrorStress::copy)
       {
         stress_cand.resize(candidates.size());
         for (unsigned int c = 0; c < candidates.size(); ++c)
@@ -813,7 +806,7 @@ namespace veisph
             };
             continue_table("statistics.csv", state.statistics_bytes);
             statistics.open(dir + "/statistics.csv", std::ios::app);
-            if (prm.output.reference_solution != "none")
+            if (prm.output.reference_solution != ReferenceSolution::none)
               {
                 if (state.errors_bytes > 0)
                   {
@@ -1106,7 +1099,7 @@ namespace veisph
           // most 1), so that the shifting per unit time does not grow where
           // the viscous or another limit makes the steps shorter
           const double D = s.coefficient * h * h *
-                           (s.diffusion == "advective" ? std::min(1.0, dt / cfl_bound) : 1.0);
+                           (s.diffusion == ShiftingDiffusion::advective ? std::min(1.0, dt / cfl_bound) : 1.0);
           const double limit = s.maximum_shift * h;
           for (unsigned int i = 0; i < n_local; ++i)
             {
@@ -1188,7 +1181,7 @@ namespace veisph
                 << last_solve.iterations << " iterations, relative residual " << last_solve.residual
                 << " > tolerance " << parameters.pressure_solver.tolerance;
         // the residual is global: every rank decides alike
-        if (parameters.pressure_solver.on_failure != "warn")
+        if (parameters.pressure_solver.on_failure != OnNonConvergence::warn)
           throw RunFailure(message.str() + " (subsection Pressure solver: 'Tolerance', 'Maximum iterations', "
                                            "'On non-convergence = warn' to continue)");
         pcout << "Warning: " << message.str() << std::endl;
@@ -1302,7 +1295,7 @@ namespace veisph
   {
     TimerOutput::Scope scope(*timer, "output");
     const auto &       prm = parameters;
-    if (prm.output.write_particles && prm.output.particle_format == "hdf5")
+    if (prm.output.write_particles && prm.output.particle_format == ParticleFormat::hdf5)
       {
         pvd_records.emplace_back(time, particles->write_hdf5(prm.output.directory, output_counter));
         if (rank == 0)
@@ -1322,7 +1315,7 @@ namespace veisph
     ++output_counter;
     last_output_step = step;
 
-    if (prm.output.reference_solution != "none")
+    if (prm.output.reference_solution != ReferenceSolution::none)
       {
         const unsigned int np = layout.n_properties;
         double             e2 = 0, a2 = 0, emax = 0, amax = 0, ke = 0, ke_exact = 0;
@@ -1342,7 +1335,7 @@ namespace veisph
             }
         // the y-independent part of the Oldroyd-B series, once per output
         std::unique_ptr<analytic::WatersKingModes> waters_king;
-        if (prm.output.reference_solution == "waters king")
+        if (prm.output.reference_solution == ReferenceSolution::waters_king)
           waters_king = std::make_unique<analytic::WatersKingModes>(time, H, prm.physics.reynolds_number(),
                                                                      prm.physics.weissenberg_number(),
                                                                      prm.physics.viscosity_ratio);
@@ -1351,11 +1344,11 @@ namespace veisph
             const Point2 &x = real.position[i];
             const double *u = &real.properties[std::size_t(i) * np + velocity_offset];
             Vector2       ua;
-            if (prm.output.reference_solution == "taylor green")
+            if (prm.output.reference_solution == ReferenceSolution::taylor_green)
               ua = analytic::taylor_green(x, time, viscosity);
-            else if (prm.output.reference_solution == "poiseuille")
+            else if (prm.output.reference_solution == ReferenceSolution::poiseuille)
               ua[0] = analytic::poiseuille(x[1], time, y0, H, force_value[0], viscosity);
-            else if (prm.output.reference_solution == "waters king")
+            else if (prm.output.reference_solution == ReferenceSolution::waters_king)
               ua[0] = waters_king->velocity(x[1], y0, H, force_value[0]);
             else
               ua[0] = analytic::plane_couette(x[1], time, y0, H, ub, ut, viscosity);

@@ -49,22 +49,5 @@ namespace veisph
 
 
 
-  Kernel::Type
-  Kernel::parse_type(const std::string &name)
-  {
-    if (name == "quintic")
-      return Type::quintic;
-    if (name == "wendland c2")
-      return Type::wendland_c2;
-    AssertThrow(false, dealii::ExcMessage("Unknown kernel <" + name + ">; allowed: " + pattern_names()));
-    return Type::quintic;
-  }
-
-
-
-  std::string
-  Kernel::pattern_names()
-  {
-    return "quintic|wendland c2";
-  }
+  const Selection<Kernel::Type> Kernel::type_names{{"quintic", Type::quintic}, {"wendland c2", Type::wendland_c2}};
 } // namespace veisph

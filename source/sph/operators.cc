@@ -12,16 +12,8 @@ namespace veisph
 {
   namespace operators
   {
-    LaplacianType
-    parse_laplacian(const std::string &name)
-    {
-      if (name == "morris")
-        return LaplacianType::morris;
-      if (name == "consistent")
-        return LaplacianType::consistent;
-      AssertThrow(false, dealii::ExcMessage("Unknown Laplacian <" + name + ">; allowed: morris|consistent"));
-      return LaplacianType::morris;
-    }
+    const Selection<LaplacianType> laplacian_names{{"morris", LaplacianType::morris},
+                                                   {"consistent", LaplacianType::consistent}};
 
 
 

@@ -9,7 +9,7 @@
 #include <veisph/boundary/candidates.h>
 #include <veisph/sph/neighbour_list.h>
 #include <veisph/sph/operators.h>
-#include <veisph/simulation/parameters.h>
+#include <veisph/pressure/pressure_solver_parameters.h>
 
 #include <memory>
 #include <vector>
@@ -53,7 +53,7 @@ namespace veisph
       bool         structure_rebuilt = false;
     };
 
-    PressureSolver(const MPI_Comm comm, const Parameters::PressureSolver &parameters);
+    PressureSolver(const MPI_Comm comm, const PressureSolverParameters &parameters);
     ~PressureSolver();
 
     /**

@@ -6,9 +6,15 @@
 
 #include <deal.II/base/symmetric_tensor.h>
 
+#include <veisph/core/selection.h>
 #include <veisph/core/types.h>
 
 #include <string>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
 
 namespace veisph
 {
@@ -131,20 +137,33 @@ namespace veisph
     rest_state() const;
 
     /**
-     * Parse one of "newtonian", "oldroyd b", "fene-p", "fene-cr",
-     * "linear ptt", "exponential ptt", "giesekus"; throws with the allowed
-     * names otherwise.
+     * The model names of the case file: "newtonian", "oldroyd b", "fene-p",
+     * "fene-cr", "linear ptt", "exponential ptt", "giesekus".
      */
-    static Type
-    parse_type(const std::string &name);
+    static const Selection<Type> type_names;
 
-    /** The pattern string of the model names for ParameterHandler (Patterns::Selection). */
-    static std::string
-    pattern_names();
+    /** The name of @p type in the case file. */
+    static const std::string &
+    name(const Type type)
+    {
+      return type_names.name(type);
+    }
 
-    /** The name of @p type as accepted by parse_type(). */
-    static std::string
-    name(const Type type);
+    /**
+     * Declare the model's entries of subsection Physics: 'Constitutive
+     * model' and the parameters of the models ('FENE L2', 'PTT epsilon',
+     * 'Giesekus alpha'). A new model declares its parameters here.
+     */
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /**
+     * Read the entries of declare_parameters(), check the chosen model's
+     * parameters (input_error() naming the entry; @p source names the
+     * input) and return the model.
+     */
+    static ConstitutiveModel
+    parse_parameters(dealii::ParameterHandler &prm, const std::string &source);
 
   private:
     Type   model_type;

@@ -4,6 +4,8 @@
 #ifndef veisph_sph_kernel_h
 #define veisph_sph_kernel_h
 
+#include <veisph/core/selection.h>
+
 #include <string>
 
 namespace veisph
@@ -55,13 +57,8 @@ namespace veisph
       return h;
     }
 
-    /** Parse "quintic" or "wendland c2". */
-    static Type
-    parse_type(const std::string &name);
-
-    /** The pattern string of the kernel names for ParameterHandler. */
-    static std::string
-    pattern_names();
+    /** The kernel names of the case file: "quintic", "wendland c2". */
+    static const Selection<Type> type_names;
 
   private:
     Type   type;

@@ -4,6 +4,7 @@
 #ifndef veisph_sph_operators_h
 #define veisph_sph_operators_h
 
+#include <veisph/core/selection.h>
 #include <veisph/sph/neighbour_list.h>
 
 #include <array>
@@ -35,8 +36,8 @@ namespace veisph
       consistent
     };
 
-    LaplacianType
-    parse_laplacian(const std::string &name);
+    /** The Laplacian names of the case file: "morris", "consistent". */
+    extern const Selection<LaplacianType> laplacian_names;
 
     /**
      * Bonet-Lok correction: B_i = (-sum_j G_ij (x) r_ij)^{-1} (stored in

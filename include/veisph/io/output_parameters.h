@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#ifndef veisph_io_output_parameters_h
+#define veisph_io_output_parameters_h
+
+#include <veisph/core/selection.h>
+
+#include <string>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace veisph
+{
+  /** The file format of the particle output ('Output/Particle format'). */
+  enum class ParticleFormat
+  {
+    /** solution-NNNNN.pvtu with one .vtu per rank, listed in solution.pvd. */
+    vtu,
+    /** One solution-NNNNN.h5 per output time (parallel HDF5), listed in solution.xdmf. */
+    hdf5
+  };
+
+  /** The analytic solution errors.csv compares with ('Output/Reference solution'). */
+  enum class ReferenceSolution
+  {
+    none,
+    taylor_green,
+    poiseuille,
+    plane_couette,
+    waters_king
+  };
+
+  extern const Selection<ParticleFormat>    particle_format_names;
+  extern const Selection<ReferenceSolution> reference_solution_names;
+
+  /** Subsection Output. */
+  struct OutputParameters
+  {
+    std::string       directory          = "veisph-run";
+    double            interval           = 0.1;
+    bool              write_particles    = true;
+    ParticleFormat    particle_format    = ParticleFormat::vtu;
+    unsigned int      progress_interval  = 100;
+    ReferenceSolution reference_solution = ReferenceSolution::none;
+    double            error_bound        = 0;
+    bool              test_mode          = false;
+
+    /** Declare the entries of subsection Output. */
+    static void
+    declare(dealii::ParameterHandler &prm);
+
+    /** Read and check them; @p source names the input in messages. */
+    void
+    parse(dealii::ParameterHandler &prm, const std::string &source);
+  };
+} // namespace veisph
+
+#endif

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <veisph/boundary/geometry_parameters.h>
+#include <veisph/core/expression.h>
+#include <veisph/core/input_error.h>
+
+#include <algorithm>
+
+namespace veisph
+{
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+
+  const Selection<PatchType> patch_type_names{{"wall", PatchType::wall},
+                                              {"periodic", PatchType::periodic},
+                                              {"open", PatchType::open}};
+
+
+
+  bool
+  GeometryParameters::has_walls() const
+  {
+    return std::find(patch_types.begin(), patch_types.end(), PatchType::wall) != patch_types.end();
+  }
+
+
+
+  void
+  GeometryParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Geometry");
+    {
+      prm.declare_entry("Nodes", "0,0 ; 1,0 ; 1,1 ; 0,1",
+                        Patterns::List(Patterns::List(Patterns::Double(), 2, 2, ","), 0, Patterns::List::max_int_value, ";"),
+                        "Boundary polygon nodes 'x,y ; x,y ; ...', counter-clockwise; patch k runs from node k to "
+                        "node k+1 (the last patch closes the polygon).");
+      prm.declare_entry("Patch types", "wall, periodic, wall, periodic",
+                        Patterns::List(Patterns::Selection(patch_type_names.pattern())),
+                        "Type of each patch: wall (mirror particles, no slip with the patch velocity), periodic "
+                        "(with its partner), or open (reserved for free surfaces and inflow/outflow; not implemented "
+                        "yet and rejected).");
+      prm.declare_entry("Periodic partners", "0, 4, 0, 2", Patterns::List(Patterns::Integer(0)),
+                        "For each patch, the number (1-based) of its periodic partner patch; 0 for non-periodic patches.");
+      prm.declare_entry("Patch velocities", "0; 0; 0; 0", Patterns::Anything(),
+                        "Tangential wall speed of each patch along its direction (from its start node to its end "
+                        "node), as expressions of x, y, t separated by ';'.");
+      prm.declare_entry("Circles", "", Patterns::List(Patterns::List(Patterns::Double(), 4, 4, ","), 0,
+                                                       Patterns::List::max_int_value, ";"),
+                        "Circles 'cx, cy, radius, omega ; ...': radius > 0 an obstacle, < 0 an outer boundary; omega > "
+                        "0 rotates counter-clockwise (the reference code uses the opposite sign).");
+    }
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  GeometryParameters::parse(ParameterHandler &prm, const std::string &source)
+  {
+    prm.enter_subsection("Geometry");
+    {
+      nodes.clear();
+      for (const auto &node : dealii::Utilities::split_string_list(prm.get("Nodes"), ';'))
+        {
+          const auto xy = dealii::Utilities::string_to_double(dealii::Utilities::split_string_list(node, ','));
+          nodes.emplace_back(xy[0], xy[1]);
+        }
+      patch_types.clear();
+      for (const auto &type : dealii::Utilities::split_string_list(prm.get("Patch types"), ','))
+        patch_types.push_back(patch_type_names.parse(type));
+      periodic_partners.clear();
+      for (const int p :
+           dealii::Utilities::string_to_int(dealii::Utilities::split_string_list(prm.get("Periodic partners"), ',')))
+        periodic_partners.push_back(p);
+      patch_velocities = dealii::Utilities::split_string_list(prm.get("Patch velocities"), ';');
+      circles.clear();
+      for (const auto &circle : dealii::Utilities::split_string_list(prm.get("Circles"), ';'))
+        {
+          const auto v = dealii::Utilities::string_to_double(dealii::Utilities::split_string_list(circle, ','));
+          circles.push_back({{v[0], v[1], v[2], v[3]}});
+        }
+    }
+    prm.leave_subsection();
+    for (unsigned int k = 0; k < patch_types.size(); ++k)
+      if (patch_types[k] == PatchType::open)
+        input_error(source, "Geometry", "Patch types",
+                    "patch " + std::to_string(k + 1) +
+                      " is 'open', but open patches (free surfaces, inflow, outflow) are not implemented yet: "
+                      "the pressure Poisson equation has no condition there and cannot be solved. Use 'wall' "
+                      "or 'periodic'");
+    for (unsigned int k = 0; k < patch_velocities.size(); ++k)
+      check_expression(patch_velocities[k], 1, source, "Geometry", "Patch velocities",
+                       " of patch " + std::to_string(k + 1));
+  }
+} // namespace veisph

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <veisph/core/input_error.h>
+#include <veisph/io/output_parameters.h>
+
+#include <filesystem>
+
+namespace veisph
+{
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+
+  const Selection<ParticleFormat>    particle_format_names{{"vtu", ParticleFormat::vtu},
+                                                         {"hdf5", ParticleFormat::hdf5}};
+  const Selection<ReferenceSolution> reference_solution_names{{"none", ReferenceSolution::none},
+                                                              {"taylor green", ReferenceSolution::taylor_green},
+                                                              {"poiseuille", ReferenceSolution::poiseuille},
+                                                              {"plane couette", ReferenceSolution::plane_couette},
+                                                              {"waters king", ReferenceSolution::waters_king}};
+
+
+
+  void
+  OutputParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    {
+      prm.declare_entry("Directory", "veisph-run", Patterns::DirectoryName(), "Where the run writes its files.");
+      prm.declare_entry("Interval", "0.1", Patterns::Double(0), "Simulated time between outputs.");
+      prm.declare_entry("Write particles", "true", Patterns::Bool(),
+                        "Write the particles at every output time (see 'Particle format').");
+      prm.declare_entry("Particle format", "vtu", Patterns::Selection(particle_format_names.pattern()),
+                        "vtu: solution-NNNNN.pvtu with one .vtu per rank, listed in solution.pvd. hdf5: one "
+                        "solution-NNNNN.h5 per output time written with parallel HDF5, listed in solution.xdmf "
+                        "(open that in ParaView); tensor fields are written as scalar components "
+                        "(conformation_xx, _xy, _yx, _yy).");
+      prm.declare_entry("Progress interval", "100", Patterns::Integer(1), "Steps between progress lines.");
+      prm.declare_entry("Reference solution", "none",
+                        Patterns::Selection(reference_solution_names.pattern()),
+                        "Analytic solution to compare with at every output time (errors.csv): 'taylor green' (unit "
+                        "periodic box), 'poiseuille' (Newtonian start-up between the bottom and top walls, driven "
+                        "by the x body force), 'plane couette' (start-up between the moving bottom and top walls), "
+                        "'waters king' (Oldroyd-B channel start-up).");
+      prm.declare_entry("Error bound", "0", Patterns::Double(0),
+                        "If > 0: the run fails unless the velocity L-infinity error (relative to the analytic maximum "
+                        "speed) stays at most this at every output time after t = 0.");
+      prm.declare_entry("Test mode", "false", Patterns::Bool(),
+                        "Deterministic screen output for regression tests: no timings, errors printed to 2 digits.");
+    }
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  OutputParameters::parse(ParameterHandler &prm, const std::string &source)
+  {
+    prm.enter_subsection("Output");
+    directory          = prm.get("Directory");
+    interval           = prm.get_double("Interval");
+    write_particles    = prm.get_bool("Write particles");
+    particle_format    = particle_format_names.parse(prm.get("Particle format"));
+    progress_interval  = prm.get_integer("Progress interval");
+    reference_solution = reference_solution_names.parse(prm.get("Reference solution"));
+    error_bound        = prm.get_double("Error bound");
+    test_mode          = prm.get_bool("Test mode");
+    prm.leave_subsection();
+    if (error_bound > 0 && reference_solution == ReferenceSolution::none)
+      input_error(source, "Output", "Error bound", "needs a 'Reference solution' other than none");
+    require_positive(interval, source, "Output", "Interval");
+    if (directory.empty())
+      input_error(source, "Output", "Directory", "must not be empty");
+    const std::string normalised = std::filesystem::path(directory).lexically_normal().string();
+    if (normalised == "output" || normalised == "output/")
+      input_error(source, "Output", "Directory",
+                  "'output' is reserved (deal.II's test harness writes a file of that name); choose another name");
+  }
+} // namespace veisph
