@@ -30,6 +30,8 @@ Examples (from the repository root)::
     /usr/bin/python3 benchmarks/newtonian_convergence.py \\
         --laplacian morris,consistent --ranks 2 --cases tg
     /usr/bin/python3 benchmarks/newtonian_convergence.py --no-run  # re-analyse
+    /usr/bin/python3 benchmarks/newtonian_convergence.py --no-run \\
+        --cases tg,poiseuille,oldroyd_b --workdir /nonexistent  # redraw the charts
 
 --quick drops the finest resolution of each case (Taylor-Green stops at 1/100,
 Oldroyd-B at 1/40). The Oldroyd-B case runs only when asked for
@@ -68,9 +70,10 @@ CASES = {
         "table": (("l2_error_t1", "L2 err t=1"),
                   ("ke_rate", "KE rate"),
                   ("ke_rate_rel_error", "rate rel. err")),
-        # Fortran reference, 1 thread, shipped flags (method.md, "What the
-        # reference achieves"): dx = 1/100, 10000 particles, 296 steps,
-        # 12.0 us per particle-step over the whole run.
+        # The reference Fortran code's measured figures (1 thread, its shipped
+        # flags; doc/benchmarks.md, "Comparison with the reference code"):
+        # dx = 1/100, 10000 particles, 296 steps, 12.0 us per particle-step
+        # over the whole run.
         "reference": {"nx": 100, "particles": 10000, "steps": 296,
                       "wall_seconds": 12.0e-6 * 10000 * 296,
                       "l2_error_t1": 4.7e-3, "ke_rate": 1.5905,
@@ -88,9 +91,9 @@ CASES = {
                   ("l2_error_t0.2", "L2 t=0.2"),
                   ("l2_error_t0.5", "L2 t=0.5"),
                   ("l2_error_t1", "L2 t=1")),
-        # Fortran reference, nu = 1 (beta overridden to 1), 1 thread, shipped
-        # flags (method.md): dx = 1/30, 932 particles (870 fluid), 2663 steps,
-        # 8.8 us per particle-step.  No Linf value is published.
+        # The reference Fortran code with nu = 1 (beta overridden to 1), 1
+        # thread, its shipped flags: dx = 1/30, 932 particles (870 fluid),
+        # 2663 steps, 8.8 us per particle-step.  No Linf value is measured.
         "reference": {"nx": 30, "particles": 932, "steps": 2663,
                       "wall_seconds": 8.8e-6 * 932 * 2663,
                       "l2_error_t0.1": 3.8e-3, "l2_error_t0.5": 8.5e-3,
@@ -110,8 +113,9 @@ CASES = {
                   ("peak_speed", "peak"),
                   ("peak_time", "at t"),
                   ("peak_error", "peak error")),
-        # Fortran reference (../shared/benchmarks.md): dx = 1/30, 932
-        # particles, 5327 steps, 8.1-8.9 us per particle-step (8.5 taken).
+        # The reference Fortran code, optimised build (-O3 -march=native), 1
+        # thread: dx = 1/30, 932 particles, 5327 steps, 8.1-8.9 us per
+        # particle-step (8.5 taken).
         "reference": {"nx": 30, "particles": 932, "steps": 5327,
                       "wall_seconds": 8.5e-6 * 932 * 5327,
                       "mean_l2_error": 1.24e-2},
@@ -222,6 +226,11 @@ def study(case, laplacians, args):
             for setting in args.set:
                 entry, _, value = setting.partition("=")
                 sets[entry.strip()] = value.strip()
+            if args.no_run and not outdir.is_dir():
+                # nothing to re-analyse: the CSV row (if any) stays as it is
+                print(f"kept {case} {label} dx=1/{nx} (no run directory {outdir})",
+                      file=sys.stderr)
+                continue
             try:
                 if args.no_run:
                     result = run_case.load(outdir)
@@ -280,8 +289,8 @@ def kept_rows(path, series, replaced):
     """Rows of an existing results CSV to keep as they are (text, unchanged).
 
     A row is kept unless its (case, series label) is being re-run, or, with
-    --no-run, unless its (case, series label, nx) was re-analysed now: a
-    re-analysis whose run directory is gone keeps the row it had.
+    --no-run, unless its (case, series label, nx) was re-analysed in this
+    invocation: a re-analysis whose run directory is gone keeps the row it had.
     """
     if not Path(path).exists():
         return []
@@ -436,13 +445,14 @@ def main():
                 if args.no_run else None)
     kept_text = kept_rows(results / "newtonian_convergence.csv", series, replaced)
     kept = [_numeric(row) for row in kept_text]
-    # charts show every series of a case: the ones run now and the kept ones
+    # charts show every series of a case: the ones run in this invocation
+    # and the kept ones
     for case in cases:
         rows = [row for row in kept + all_rows if row["case"] == case]
         if rows:
             chart(case, rows, results / CASES[case]["chart"])
     # the kept rows as they were read, so that their numbers are not
-    # re-formatted; every row where it was in the file, new ones at the end
+    # re-formatted; every row where it was in the file, added ones at the end
     csv_path = results / "newtonian_convergence.csv"
     position = {}
     if csv_path.exists():

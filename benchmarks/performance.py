@@ -51,10 +51,37 @@ import run_case  # noqa: E402
 
 RESULTS = run_case.REPO_ROOT / "benchmarks" / "results"
 
-#: TimerOutput sections, in step order, and the phase names of the charts
-PHASES = ["sort and ghosts", "mirrors", "neighbour lists", "corrections",
-          "shifting", "operators", "polymer stress", "pressure assembly",
-          "pressure solve"]
+#: TimerOutput sections of a step, in step order, and the phase names of the
+#: charts. A binary reports either "operators" or the three sections it is split
+#: into ("viscous terms", "prediction", "projection"), and "time step" only when
+#: it times that phase: a section missing from a run's timing.csv counts 0, and
+#: the tables and charts leave out a phase that no run reports.
+PHASES = ["time step", "sort and ghosts", "mirrors", "neighbour lists", "corrections",
+          "shifting", "operators", "viscous terms", "prediction", "polymer stress",
+          "pressure assembly", "pressure solve", "projection"]
+
+#: Column headers of the phases in performance_tables.md
+SHORT_NAMES = {"time step": "dt", "sort and ghosts": "sort", "mirrors": "mirr",
+               "neighbour lists": "nlist", "corrections": "corr", "shifting": "shift",
+               "operators": "ops", "viscous terms": "visc", "prediction": "pred",
+               "polymer stress": "poly", "pressure assembly": "asm", "pressure solve": "solve",
+               "projection": "proj"}
+
+
+def phase_key(phase):
+    """The performance.csv column of a phase: microseconds per particle-step."""
+    return "us_" + phase.replace(" ", "_")
+
+
+def phase_us(row, phase):
+    """Microseconds per particle-step of a phase in a row (0 where the run has no such section)."""
+    value = row.get(phase_key(phase), 0.0)
+    return value if isinstance(value, (int, float)) else 0.0
+
+
+def reported_phases(rows):
+    """The phases of PHASES that some row reports with a non-zero time."""
+    return [phase for phase in PHASES if any(phase_us(row, phase) > 0 for row in rows)]
 
 CASES = {
     "tg": "prm/taylor_green.prm",
@@ -119,7 +146,7 @@ def run_one(args, case, sets, ranks, label, repeat):
     for phase in PHASES:
         seconds = float(sections.get(phase, 0.0))
         step_seconds += seconds
-        row["us_" + phase.replace(" ", "_")] = 1e6 * seconds / (n * steps)
+        row[phase_key(phase)] = 1e6 * seconds / (n * steps)
     row["us_per_particle_step"] = 1e6 * step_seconds / (n * steps)
     row["seconds_per_step"] = step_seconds / steps
     row["setup_and_output_seconds"] = row["wall_seconds"] - step_seconds
@@ -235,7 +262,8 @@ def median_rows(rows):
         merged = dict(members[0])
         for key, value in members[0].items():
             if isinstance(value, (int, float)) and key not in ("ranks", "repeat", "particles", "steps"):
-                merged[key] = float(np.median([m[key] for m in members]))
+                merged[key] = float(np.median([m[key] if isinstance(m.get(key), (int, float)) else 0.0
+                                               for m in members]))
         merged["repeats"] = len(members)
         out.append(merged)
     return out
@@ -284,7 +312,7 @@ def plot_cost(summary, path):
                 if phase == "total":
                     seconds = [r["seconds_per_step"] for r in rows]
                 else:
-                    seconds = [r["us_" + phase.replace(" ", "_")] * 1e-6 * r["particles"] for r in rows]
+                    seconds = [phase_us(r, phase) * 1e-6 * r["particles"] for r in rows]
                 if max(seconds) <= 0:
                     continue
                 slope = fit_exponent(n, seconds)
@@ -388,26 +416,25 @@ def plot_scaling(strong, weak, path):
 
 def markdown_tables(summary, strong, weak, exponents):
     """The tables of doc/benchmarks.md ("Speed and scale"), as markdown text."""
-    short = {"sort and ghosts": "sort", "mirrors": "mirr", "neighbour lists": "nlist", "corrections": "corr",
-             "shifting": "shift", "operators": "ops", "polymer stress": "poly", "pressure assembly": "asm",
-             "pressure solve": "solve"}
+    phases = reported_phases(summary)
+    short = SHORT_NAMES
     lines = ["| run | ranks | prec. | N | steps | repeats | µs/particle-step | " +
-             " | ".join(short[p] for p in PHASES) + " | PPE iters | ns/(row·iter) | B/particle (peak RSS) |",
-             "|" + "---|" * (10 + len(PHASES))]
+             " | ".join(short[p] for p in phases) + " | PPE iters | ns/(row·iter) | B/particle (peak RSS) |",
+             "|" + "---|" * (10 + len(phases))]
     for r in sorted(summary, key=lambda r: (r["case"], "-dx-" in r["label"], r["preconditioner"], r["particles"],
                                             r["ranks"])):
         lines.append(f"| {r['label']} | {r['ranks']} | {r['preconditioner']} | {r['particles']} | {r['steps']} | "
                      f"{r['repeats']} | {r['us_per_particle_step']:.2f} | " +
-                     " | ".join(f"{r['us_' + p.replace(' ', '_')]:.2f}" for p in PHASES) +
+                     " | ".join(f"{phase_us(r, p):.2f}" for p in phases) +
                      f" | {r['ppe_iterations']:.1f} | {r['ns_solve_per_row_iteration']:.1f} | "
                      f"{r['peak_rss_bytes_per_particle']:.0f} |")
-    lines += ["", "| case | prec. | " + " | ".join(short[p] for p in PHASES) + " | total |",
-              "|" + "---|" * (3 + len(PHASES))]
+    lines += ["", "| case | prec. | " + " | ".join(short[p] for p in phases) + " | total |",
+              "|" + "---|" * (3 + len(phases))]
     keys = sorted({(c, pr) for (c, pr, _) in exponents})
     for case, preconditioner in keys:
         lines.append(f"| {case} | {preconditioner} | " +
                      " | ".join(f"{exponents.get((case, preconditioner, p), math.nan):.2f}"
-                                for p in PHASES + ["total"]) + " |")
+                                for p in phases + ["total"]) + " |")
     lines += ["", "| run | N | s/step 1 rank | s/step 2 ranks | speed-up | efficiency | solve speed-up |",
               "|---|---|---|---|---|---|---|"]
     for r in strong:
