@@ -288,20 +288,20 @@ namespace
   test_names_and_parameters()
   {
     std::cout << "* Names and parameter checks" << std::endl;
-    std::string       names = ConstitutiveModel::pattern_names();
+    std::string       names = ConstitutiveModel::type_names.pattern();
     std::stringstream list(names);
     std::string       name;
     bool              round_trip = true;
     unsigned int      n          = 0;
     while (std::getline(list, name, '|'))
       {
-        round_trip = round_trip && ConstitutiveModel::name(ConstitutiveModel::parse_type(name)) == name;
+        round_trip = round_trip && ConstitutiveModel::name(ConstitutiveModel::type_names.parse(name)) == name;
         ++n;
       }
-    std::cout << "pattern_names() = " << names << ": " << n << " names, parse_type/name round trip "
+    std::cout << "type_names.pattern() = " << names << ": " << n << " names, parse/name round trip "
               << verdict(round_trip && n == 7) << std::endl;
-    std::cout << "parse_type(\"oldroyd-b\") throws naming the allowed values: "
-              << verdict(throws_with([] { ConstitutiveModel::parse_type("oldroyd-b"); }, "allowed: " + names))
+    std::cout << "type_names.parse(\"oldroyd-b\") throws naming the allowed values: "
+              << verdict(throws_with([] { ConstitutiveModel::type_names.parse("oldroyd-b"); }, "allowed: " + names))
               << std::endl;
 
     const std::vector<std::tuple<std::string, ModelCase, std::string>> bad = {

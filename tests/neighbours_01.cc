@@ -136,13 +136,12 @@ namespace
     const Kernel   kernel(Kernel::Type::quintic, h);
 
     PropertyLayout layout;
-    layout.add("velocity", 2, true);
+    layout.add("velocity", 2, true, [](const Point2 &x, double *p) {
+      p[0] = x[0];
+      p[1] = x[1];
+    });
     ParticleSystem particles(comm, geometry, dx, support, 0, layout, "test");
-    particles.create_lattice([&](const Point2 &x) { return geometry.in_fluid(x, 0.25 * dx); },
-                             [](const Point2 &x, double *p) {
-                               p[0] = x[0];
-                               p[1] = x[1];
-                             });
+    particles.create_lattice([&](const Point2 &x) { return geometry.in_fluid(x, 0.25 * dx); });
     particles.sort();
     RealParticles real;
     particles.gather(real);
@@ -276,13 +275,12 @@ namespace
     const Case     c{"channel", {PatchType::wall, PatchType::periodic, PatchType::wall, PatchType::periodic}, {0, 4, 0, 2}, 0.0};
     const Geometry geometry(c.nodes(), c.types, c.partners, speeds, {}, "test");
     PropertyLayout layout;
-    layout.add("velocity", 2, true);
+    layout.add("velocity", 2, true, [](const Point2 &x, double *p) {
+      p[0] = std::sin(7 * x[0]);
+      p[1] = std::cos(5 * x[1]);
+    });
     ParticleSystem particles(comm, geometry, dx, support, 0, layout, "test");
-    particles.create_lattice([&](const Point2 &x) { return geometry.in_fluid(x, 0.25 * dx); },
-                             [](const Point2 &x, double *p) {
-                               p[0] = std::sin(7 * x[0]);
-                               p[1] = std::cos(5 * x[1]);
-                             });
+    particles.create_lattice([&](const Point2 &x) { return geometry.in_fluid(x, 0.25 * dx); });
     particles.sort();
     RealParticles real;
     const auto    before = all_particles(particles, real);

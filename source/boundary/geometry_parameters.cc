@@ -29,6 +29,26 @@ namespace veisph
 
 
 
+  std::unique_ptr<Geometry>
+  GeometryParameters::make_geometry(const std::string &source) const
+  {
+    std::vector<std::function<double(const Point2 &, const double)>> velocities;
+    for (const auto &expression : patch_velocities)
+      {
+        std::shared_ptr<dealii::FunctionParser<dim>> f = make_function(expression, 1);
+        velocities.emplace_back([f](const Point2 &x, const double t) {
+          f->set_time(t);
+          return f->value(x);
+        });
+      }
+    std::vector<Circle> circle_list;
+    for (const auto &c : circles)
+      circle_list.push_back(Circle{Point2(c[0], c[1]), c[2], c[3]});
+    return std::make_unique<Geometry>(nodes, patch_types, periodic_partners, velocities, circle_list, source);
+  }
+
+
+
   void
   GeometryParameters::declare(ParameterHandler &prm)
   {

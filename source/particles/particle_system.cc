@@ -4,74 +4,19 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
-#include <deal.II/distributed/tria.h>
-
-#include <deal.II/fe/mapping_cartesian.h>
-
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 
-#include <deal.II/particles/data_out.h>
-#include <deal.II/particles/particle_handler.h>
-
-#include <veisph/core/hash.h>
-#include <veisph/particles/particle_system.h>
 #include <veisph/core/run_failure.h>
+
+#include "particle_system_implementation.h"
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 
 namespace veisph
 {
   using namespace dealii;
-
-  unsigned int
-  PropertyLayout::add(const std::string &name, const unsigned int n_components, const bool is_vector)
-  {
-    fields.push_back({name, n_components, is_vector, n_properties});
-    n_properties += n_components;
-    return fields.back().offset;
-  }
-
-
-
-  struct ParticleSystem::Implementation
-  {
-    Implementation(const MPI_Comm comm)
-      : communicator(comm)
-      , triangulation(comm)
-    {}
-
-    MPI_Comm                                  communicator;
-    parallel::distributed::Triangulation<dim> triangulation;
-    MappingCartesian<dim>                     mapping;
-    std::unique_ptr<Particles::ParticleHandler<dim>> handler;
-    const Geometry *                          geometry = nullptr;
-    PropertyLayout                            layout;
-    double                                    spacing = 0;
-    Point2                                    mesh_lower;
-    std::array<unsigned int, 2>               cells{{0, 0}};
-    std::array<double, 2>                     cell_width{{0, 0}};
-    unsigned int                              lost = 0;
-    /** Ids and properties of the particles lost since the last take_snapshot(). */
-    std::vector<unsigned int>                 lost_id;
-    std::vector<double>                       lost_properties;
-    unsigned int                              expected_global = 0;
-
-    /** First local index and count of each owned cell (by active cell index). */
-    std::vector<unsigned int> owned_first, owned_count;
-    /** First ghost slot (index into RealParticles) and count of each ghost cell. */
-    std::vector<unsigned int> ghost_first, ghost_count;
-    unsigned int              n_local = 0;
-    /** Cell weights (by coarse cell id) of the last repartition; empty: none yet. */
-    std::vector<unsigned int> partition_weights;
-    /** Ghost count and halo traffic (mutable: update_ghosts() is const). */
-    mutable ParticleSystem::GhostStatistics ghost_statistics;
-  };
-
-
 
   namespace
   {
@@ -177,229 +122,12 @@ namespace veisph
 
 
 
-  void
-  ParticleSystem::save(const std::string &file_base) const
-  {
-    impl->handler->prepare_for_serialization();
-    impl->triangulation.save(file_base);
-    // deal.II's load() partitions by cell count; the weights of the last
-    // repartition let load() restore the partition the run had
-    if (Utilities::MPI::this_mpi_process(impl->communicator) == 0 && !impl->partition_weights.empty())
-      {
-        std::ofstream out(file_base + ".partition");
-        for (const unsigned int w : impl->partition_weights)
-          out << w << '\n';
-        AssertThrow(out.good(), ExcMessage("Cannot write " + file_base + ".partition"));
-      }
-  }
-
-
-
-  void
-  ParticleSystem::load(const std::string &file_base)
-  {
-    // deal.II loads into a triangulation that holds only the coarse mesh;
-    // the handler is rebuilt so that it attaches to the loaded cells
-    impl->handler.reset();
-    impl->triangulation.load(file_base);
-    make_handler();
-    impl->handler->deserialize();
-    impl->expected_global = impl->handler->n_global_particles();
-    impl->partition_weights.clear();
-    std::ifstream in(file_base + ".partition");
-    if (in)
-      {
-        unsigned int w;
-        while (in >> w)
-          impl->partition_weights.push_back(w);
-        AssertThrow(impl->partition_weights.size() == impl->triangulation.n_global_active_cells(),
-                    ExcMessage("The checkpoint's " + file_base + ".partition does not match the mesh."));
-        repartition();
-      }
-  }
-
-
-
-  namespace
-  {
-    /** Hash of one particle's id and properties (summed over particles: order-independent). */
-    std::uint64_t
-    particle_hash(const unsigned int id, const ArrayView<const double> &properties)
-    {
-      std::uint64_t h = hash_mix(id);
-      for (const double p : properties)
-        h = hash_mix(h ^ hash_bits(p));
-      return h;
-    }
-  } // namespace
-
-
-
-  std::uint64_t
-  ParticleSystem::global_properties_hash() const
-  {
-    std::uint64_t sum = 0;
-    for (const auto &particle : *impl->handler)
-      sum += particle_hash(particle.get_id(), particle.get_properties());
-    const unsigned int n_props = impl->layout.n_properties;
-    for (unsigned int k = 0; k < impl->lost_id.size(); ++k)
-      sum += particle_hash(impl->lost_id[k],
-                           ArrayView<const double>(impl->lost_properties.data() + std::size_t(k) * n_props, n_props));
-    std::uint64_t total = 0;
-    const int     ierr  = MPI_Allreduce(&sum, &total, 1, MPI_UINT64_T, MPI_SUM, impl->communicator);
-    AssertThrowMPI(ierr);
-    return total;
-  }
-
-
-
-  void
-  ParticleSystem::take_snapshot(ParticleSnapshot &snapshot)
-  {
-    const unsigned int n = impl->handler->n_locally_owned_particles();
-    snapshot.cell.resize(n);
-    snapshot.id.resize(n);
-    snapshot.position.resize(n);
-    unsigned int k = 0;
-    for (const auto &cell : impl->triangulation.active_cell_iterators())
-      if (cell->is_locally_owned())
-        for (const auto &particle : impl->handler->particles_in_cell(cell))
-          {
-            snapshot.cell[k]     = cell->active_cell_index();
-            snapshot.id[k]       = particle.get_id();
-            snapshot.position[k] = particle.get_location();
-            ++k;
-          }
-    AssertThrow(k == n, ExcInternalError());
-    impl->lost_id.clear();
-    impl->lost_properties.clear();
-#ifdef DEBUG
-    snapshot.properties_hash = global_properties_hash();
-#endif
-  }
-
-
-
-  void
-  ParticleSystem::restore_snapshot(const ParticleSnapshot &snapshot)
-  {
-#ifdef DEBUG
-    Assert(global_properties_hash() == snapshot.properties_hash,
-           ExcMessage("restore_snapshot(): the particles' properties changed since the snapshot; the step must "
-                      "scatter new properties only after its last check that may fail."));
-#endif
-    const unsigned int n_snap = snapshot.id.size();
-    // this rank's snapshot entries by id
-    std::vector<unsigned int> by_id(n_snap);
-    for (unsigned int k = 0; k < n_snap; ++k)
-      by_id[k] = k;
-    std::sort(by_id.begin(), by_id.end(), [&](const unsigned int a, const unsigned int b) {
-      return snapshot.id[a] < snapshot.id[b];
-    });
-    const auto find = [&](const unsigned int id) {
-      const auto it = std::lower_bound(by_id.begin(), by_id.end(), id, [&](const unsigned int k, const unsigned int v) {
-        return snapshot.id[k] < v;
-      });
-      return it != by_id.end() && snapshot.id[*it] == id ? *it : numbers::invalid_unsigned_int;
-    };
-
-    // the particles this rank holds: back to their snapshot positions, or
-    // waiting for them from the rank they came from
-    std::vector<char>                            placed(n_snap, 0);
-    std::vector<Particles::ParticleIterator<dim>> arrived;
-    for (auto particle = impl->handler->begin(); particle != impl->handler->end(); ++particle)
-      {
-        const unsigned int k = find(particle->get_id());
-        if (k == numbers::invalid_unsigned_int)
-          arrived.push_back(particle);
-        else
-          {
-            particle->set_location(snapshot.position[k]);
-            placed[k] = 1;
-          }
-      }
-    // (the checks below are made collectively: a rank that threw alone
-    // would leave the others waiting in the next exchange)
-    unsigned int unknown = 0;
-    for (const unsigned int id : impl->lost_id)
-      {
-        const unsigned int k = find(id);
-        if (k == numbers::invalid_unsigned_int)
-          ++unknown;
-        else
-          placed[k] = 1;
-      }
-    AssertThrow(Utilities::MPI::sum(unknown, impl->communicator) == 0,
-                ExcMessage("restore_snapshot(): a particle lost on a rank is not in that rank's snapshot."));
-
-    // the positions of particles that left this rank, to every rank (few: the step moved them one cell at most)
-    std::vector<double> leaving;
-    for (unsigned int k = 0; k < n_snap; ++k)
-      if (!placed[k])
-        {
-          leaving.push_back(snapshot.id[k]);
-          leaving.push_back(snapshot.position[k][0]);
-          leaving.push_back(snapshot.position[k][1]);
-        }
-    const auto all = Utilities::MPI::all_gather(impl->communicator, leaving);
-    if (!arrived.empty())
-      {
-        std::vector<std::pair<unsigned int, Point2>> moved;
-        for (const auto &from_rank : all)
-          for (std::size_t q = 0; q + 2 < from_rank.size(); q += 3)
-            moved.emplace_back(static_cast<unsigned int>(from_rank[q]), Point2(from_rank[q + 1], from_rank[q + 2]));
-        std::sort(moved.begin(), moved.end(),
-                  [](const auto &a, const auto &b) { return a.first < b.first; });
-        for (auto &particle : arrived)
-          {
-            const unsigned int id = particle->get_id();
-            const auto it = std::lower_bound(moved.begin(), moved.end(), id,
-                                             [](const auto &entry, const unsigned int v) { return entry.first < v; });
-            if (it != moved.end() && it->first == id)
-              particle->set_location(it->second);
-            else
-              ++unknown;
-          }
-      }
-    AssertThrow(Utilities::MPI::sum(unknown, impl->communicator) == 0,
-                ExcMessage("restore_snapshot(): a particle that arrived on a rank is in no rank's snapshot."));
-
-    // the lost particles, with the properties kept when they were lost
-    if (!impl->lost_id.empty())
-      {
-        std::vector<typename Triangulation<dim>::active_cell_iterator> cells(impl->triangulation.n_active_cells());
-        for (const auto &cell : impl->triangulation.active_cell_iterators())
-          cells[cell->active_cell_index()] = cell;
-        const unsigned int n_props = impl->layout.n_properties;
-        for (unsigned int q = 0; q < impl->lost_id.size(); ++q)
-          {
-            const unsigned int k    = find(impl->lost_id[q]);
-            const auto &       cell = cells[snapshot.cell[k]];
-            const Point2       ref  = impl->mapping.transform_real_to_unit_cell(cell, snapshot.position[k]);
-            impl->handler->insert_particle(
-              snapshot.position[k], ref, impl->lost_id[q], cell,
-              ArrayView<const double>(impl->lost_properties.data() + std::size_t(q) * n_props, n_props));
-          }
-        impl->lost_id.clear();
-        impl->lost_properties.clear();
-      }
-    // (collective: on every rank, whether it re-inserted particles or not)
-    impl->handler->update_cached_numbers();
-
-    // re-bin: every particle is where it was, in its cell and on its rank of the step's start
-    AssertThrow(sort_into_cells() == 0 && impl->handler->n_global_particles() == impl->expected_global,
-                ExcMessage("restore_snapshot(): particles were lost while returning to the snapshot."));
-  }
-
-
-
   ParticleSystem::~ParticleSystem() = default;
 
 
 
   void
-  ParticleSystem::create_lattice(const std::function<bool(const Point2 &)> &       is_fluid,
-                                 const std::function<void(const Point2 &, double *)> &initial)
+  ParticleSystem::create_lattice(const std::function<bool(const Point2 &)> &is_fluid)
   {
     const Geometry &g   = *impl->geometry;
     const double    dx  = impl->spacing;
@@ -427,7 +155,7 @@ namespace veisph
                   const Point2 p(x, y);
                   if (!is_fluid(p))
                     continue;
-                  initial(p, props.data());
+                  impl->layout.initialise(p, props.data());
                   const Point2 ref = impl->mapping.transform_real_to_unit_cell(cell, p);
                   impl->handler->insert_particle(p, ref, i + static_cast<types::particle_index>(nx) * j, cell,
                                                 ArrayView<const double>(props));
@@ -677,152 +405,6 @@ namespace veisph
 
 
 
-  std::string
-  ParticleSystem::write_output(const std::string &directory, const unsigned int counter) const
-  {
-    std::vector<std::string>                                       names;
-    std::vector<DataComponentInterpretation::DataComponentInterpretation> interpretation;
-    for (const auto &field : impl->layout.fields)
-      for (unsigned int c = 0; c < field.n_components; ++c)
-        {
-          names.push_back(field.name);
-          if (field.is_vector)
-            interpretation.push_back(DataComponentInterpretation::component_is_part_of_vector);
-          else if (field.n_components == dim * dim)
-            interpretation.push_back(DataComponentInterpretation::component_is_part_of_tensor);
-          else
-            {
-              if (field.n_components > 1)
-                names.back() = field.name + "_" + std::to_string(c);
-              interpretation.push_back(DataComponentInterpretation::component_is_scalar);
-            }
-        }
-    Particles::DataOut<dim> out;
-    out.build_patches(*impl->handler, names, interpretation);
-
-    // solution-NNNNN.R.vtu per rank and solution-NNNNN.pvtu, each written
-    // under a temporary name and renamed, so a file is complete or absent
-    const unsigned int rank    = Utilities::MPI::this_mpi_process(impl->communicator);
-    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(impl->communicator);
-    const std::string  base    = "solution-" + Utilities::int_to_string(counter, 5);
-    {
-      const std::string name = directory + "/" + base + "." + Utilities::int_to_string(rank) + ".vtu";
-      {
-        std::ofstream file(name + ".tmp");
-        out.write_vtu(file);
-        AssertThrow(file.good(), ExcMessage("Could not write " + name));
-      }
-      std::filesystem::rename(name + ".tmp", name);
-    }
-    MPI_Barrier(impl->communicator);
-    const std::string pvtu = base + ".pvtu";
-    if (rank == 0)
-      {
-        std::vector<std::string> pieces;
-        for (unsigned int r = 0; r < n_ranks; ++r)
-          pieces.push_back(base + "." + Utilities::int_to_string(r) + ".vtu");
-        {
-          std::ofstream file(directory + "/" + pvtu + ".tmp");
-          out.write_pvtu_record(file, pieces);
-          AssertThrow(file.good(), ExcMessage("Could not write " + pvtu));
-        }
-        std::filesystem::rename(directory + "/" + pvtu + ".tmp", directory + "/" + pvtu);
-      }
-    return pvtu;
-  }
-
-
-
-  namespace
-  {
-    /** Output names of the particle fields for HDF5: vectors stay vectors, the rest become scalars. */
-    void
-    hdf5_field_names(const PropertyLayout &layout, std::vector<std::string> &names,
-                     std::vector<DataComponentInterpretation::DataComponentInterpretation> &interpretation)
-    {
-      const char *tensor_suffix[] = {"_xx", "_xy", "_yx", "_yy"};
-      for (const auto &field : layout.fields)
-        for (unsigned int c = 0; c < field.n_components; ++c)
-          if (field.is_vector)
-            {
-              names.push_back(field.name);
-              interpretation.push_back(DataComponentInterpretation::component_is_part_of_vector);
-            }
-          else
-            {
-              names.push_back(field.n_components == 1 ? field.name :
-                              field.n_components == dim * dim ? field.name + tensor_suffix[c] :
-                                                               field.name + "_" + std::to_string(c));
-              interpretation.push_back(DataComponentInterpretation::component_is_scalar);
-            }
-    }
-  } // namespace
-
-
-
-  std::string
-  ParticleSystem::write_hdf5(const std::string &directory, const unsigned int counter) const
-  {
-    std::vector<std::string>                                              names;
-    std::vector<DataComponentInterpretation::DataComponentInterpretation> interpretation;
-    hdf5_field_names(impl->layout, names, interpretation);
-    Particles::DataOut<dim> out;
-    out.build_patches(*impl->handler, names, interpretation);
-    DataOutBase::DataOutFilter filter(DataOutBase::DataOutFilterFlags(false, true));
-    out.write_filtered_data(filter);
-
-    // deal.II 9.4's parallel HDF5 writer fails on a rank without particles
-    // (and the others hang): write on the sub-communicator of the ranks that have some
-    const unsigned int rank = Utilities::MPI::this_mpi_process(impl->communicator);
-    const bool         have = impl->handler->n_locally_owned_particles() > 0;
-    MPI_Comm           writers;
-    int ierr = MPI_Comm_split(impl->communicator, have ? 0 : MPI_UNDEFINED, rank, &writers);
-    AssertThrowMPI(ierr);
-    const std::string name = "solution-" + Utilities::int_to_string(counter, 5) + ".h5";
-    const std::string path = directory + "/" + name;
-    if (have)
-      {
-        out.write_hdf5_parallel(filter, path + ".tmp", writers);
-        ierr = MPI_Comm_free(&writers);
-        AssertThrowMPI(ierr);
-      }
-    MPI_Barrier(impl->communicator);
-    if (rank == 0)
-      std::filesystem::rename(path + ".tmp", path); // complete or absent
-    return name;
-  }
-
-
-
-  void
-  ParticleSystem::write_xdmf(const std::string &file, const std::vector<std::pair<double, std::string>> &records) const
-  {
-    // the entries are rebuilt from the records (so that a resumed run can
-    // rewrite the index): one point "cell" per particle, the data sets as
-    // DataOutFilter writes them (vectors with 3 components)
-    std::vector<std::string>                                              names;
-    std::vector<DataComponentInterpretation::DataComponentInterpretation> interpretation;
-    hdf5_field_names(impl->layout, names, interpretation);
-    const std::uint64_t    n = impl->expected_global;
-    std::vector<XDMFEntry> entries;
-    for (const auto &record : records)
-      {
-        XDMFEntry entry(record.second, record.second, record.first, n, n, 0, dim);
-        entry.add_attribute("id", 1);
-        for (unsigned int c = 0; c < names.size(); ++c)
-          if (interpretation[c] == DataComponentInterpretation::component_is_scalar)
-            entry.add_attribute(names[c], 1);
-          else if (c == 0 || names[c - 1] != names[c])
-            entry.add_attribute(names[c], 3);
-        entries.push_back(entry);
-      }
-    Particles::DataOut<dim> out;
-    out.write_xdmf_file(entries, file + ".tmp", MPI_COMM_SELF);
-    std::filesystem::rename(file + ".tmp", file);
-  }
-
-
-
   ParticleSystem::GhostStatistics
   ParticleSystem::ghost_statistics() const
   {
@@ -860,4 +442,5 @@ namespace veisph
   {
     return impl->communicator;
   }
+
 } // namespace veisph

@@ -9,6 +9,7 @@
 #include <veisph/core/types.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,14 @@ namespace veisph
     /** Whether any patch is a wall. */
     bool
     has_walls() const;
+
+    /**
+     * The Geometry these entries describe, its patch speeds parsed as
+     * functions of x, y, t; it validates itself (throws naming the entry,
+     * @p source names the input).
+     */
+    std::unique_ptr<Geometry>
+    make_geometry(const std::string &source) const;
 
     /** Declare the entries of subsection Geometry. */
     static void

@@ -8,6 +8,9 @@
 
 #include <veisph/boundary/geometry.h>
 #include <veisph/core/types.h>
+#include <veisph/particles/particle_snapshot.h>
+#include <veisph/particles/property_layout.h>
+#include <veisph/particles/real_particles.h>
 
 #include <array>
 #include <cstdint>
@@ -18,68 +21,6 @@
 
 namespace veisph
 {
-  /**
-   * The per-particle fields a scene stores, in order. Each field has a name
-   * (used for output) and a number of components; a scene declares only the
-   * fields its physics needs (no conformation for a Newtonian case).
-   */
-  struct PropertyLayout
-  {
-    struct Field
-    {
-      std::string  name;
-      unsigned int n_components;
-      bool         is_vector;
-      unsigned int offset;
-    };
-    std::vector<Field> fields;
-    unsigned int       n_properties = 0;
-
-    /** Append a field and return its offset. */
-    unsigned int
-    add(const std::string &name, const unsigned int n_components, const bool is_vector);
-  };
-
-  /**
-   * The real (owned and ghost) particles of this rank as flat arrays,
-   * gathered from the ParticleHandler after a sort: owned particles
-   * [0, n_local), ghosts [n_local, n_local + n_ghost).
-   */
-  struct RealParticles
-  {
-    unsigned int              n_local = 0;
-    unsigned int              n_ghost = 0;
-    std::vector<Point2>       position;
-    std::vector<unsigned int> id;
-    /** Global row of each particle in the pressure system. */
-    std::vector<unsigned int> row;
-    /** Properties, n_properties per particle, in the PropertyLayout order. */
-    std::vector<double>       properties;
-
-    unsigned int
-    size() const
-    {
-      return n_local + n_ghost;
-    }
-  };
-
-  /**
-   * Where the locally owned particles were at the start of a step (cell,
-   * id, position), to return to after a failed step. It holds no
-   * properties: a step must leave the particle handler's properties as
-   * they were until its last check that may fail (Simulation::advance()
-   * scatters the new ones after them), and particles lost meanwhile keep
-   * theirs in the ParticleSystem. 24 bytes per particle.
-   */
-  struct ParticleSnapshot
-  {
-    std::vector<unsigned int> cell;
-    std::vector<unsigned int> id;
-    std::vector<Point2>       position;
-    /** Hash of the owned particles' properties (formed in debug builds only), to check the contract above. */
-    std::uint64_t properties_hash = 0;
-  };
-
   /**
    * Owner of the particles: the background p::d::Triangulation (with p4est
    * periodicity on periodic box sides), the Particles::ParticleHandler (MPI
@@ -104,13 +45,12 @@ namespace veisph
 
     /**
      * Fill the fluid region with a lattice x = lower + (i + 1/2, j + 1/2) dx,
-     * keeping the points where @p is_fluid holds, with properties from
-     * @p initial (called with the position and a view of n_properties values).
-     * Particle ids are the lattice indices, independent of the partition.
+     * keeping the points where @p is_fluid holds, with the initial values of
+     * the layout's fields (PropertyLayout::initialise()). Particle ids are
+     * the lattice indices, independent of the partition.
      */
     void
-    create_lattice(const std::function<bool(const Point2 &)> &is_fluid,
-                   const std::function<void(const Point2 &, double *)> &initial);
+    create_lattice(const std::function<bool(const Point2 &)> &is_fluid);
 
     /** Number of particles over all ranks. */
     unsigned int

@@ -16,9 +16,12 @@
 namespace veisph
 {
   /**
-   * One simulation: owns the geometry, particles, operators and solvers built
-   * from a Parameters set, and runs the time loop. advance() is one
-   * first-order projection step in the order of doc/design.md.
+   * One simulation: builds the modules a case needs from a Parameters set
+   * (geometry, particles and their fields, kernel and neighbour lists,
+   * shifting, the polymer stress of viscoelastic scenes, the pressure solver,
+   * the output tables and checkpoints) and runs the time loop. Each step is
+   * the projection step of doc/design.md, a list of phases each under its
+   * own timer section.
    */
   class Simulation
   {

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#ifndef veisph_simulation_time_step_h
+#define veisph_simulation_time_step_h
+
+#include <deal.II/base/mpi.h>
+
+#include <veisph/boundary/body_force.h>
+#include <veisph/particles/real_particles.h>
+#include <veisph/simulation/time_parameters.h>
+
+namespace veisph
+{
+  /** The time step of one step and its CFL limit. */
+  struct TimeStep
+  {
+    double dt = 0;
+    /** C_cfl h / max|u| ('Shifting/Diffusion = advective' scales with dt over this). */
+    double cfl_bound = 0;
+  };
+
+  /**
+   * The explicit time-step limits (subsection Time):
+   * dt = min(C_cfl h / max|u|, C_visc h^2 / nu, C_f sqrt(h / max|f|),
+   *          C_el h / c_e, C_visc h^2 / kappa, dt_max),
+   * with nu = 1/Re, c_e the elastic shear-wave speed of a viscoelastic
+   * scene and kappa its conformation diffusivity, then clipped to land on
+   * the next output time and the end time.
+   */
+  class TimeStepControl
+  {
+  public:
+    /**
+     * @param viscosity the total kinematic viscosity 1/Re
+     * @param elastic_wave_speed c_e (0: a Newtonian scene, no elastic limit)
+     * @param diffusivity the conformation diffusivity kappa (0: none)
+     */
+    TimeStepControl(const MPI_Comm comm, const TimeParameters &parameters, const double h, const double viscosity,
+                    const double elastic_wave_speed, const double diffusivity);
+
+    /**
+     * The step from @p time for the owned particles of @p real (velocity
+     * at @p velocity_offset of the properties) and the body force. Throws a
+     * RunFailure (on every rank) if max |u| is not finite or exceeds
+     * 'Maximum speed'; @p step names the last completed step in that message.
+     * Collective.
+     */
+    TimeStep
+    compute(const RealParticles &real, const unsigned int n_properties, const unsigned int velocity_offset,
+            BodyForce &force, const double time, const unsigned int step, const double next_output_time) const;
+
+  private:
+    MPI_Comm       communicator;
+    TimeParameters parameters;
+    double         h;
+    double         viscosity;
+    double         elastic_wave_speed;
+    double         diffusivity;
+  };
+} // namespace veisph
+
+#endif

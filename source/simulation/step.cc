@@ -1,0 +1,339 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#include <deal.II/base/utilities.h>
+
+#include <veisph/boundary/escapees.h>
+#include <veisph/boundary/mirrors.h>
+#include <veisph/boundary/wall_curvature.h>
+#include <veisph/core/run_failure.h>
+
+#include "simulation_implementation.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace veisph
+{
+  using namespace dealii;
+
+  void
+  Simulation::Implementation::advance()
+  {
+    const TimeStep step_size = choose_time_step();         // 1. time step
+    const double   dt        = step_size.dt;
+    const double   t_new     = state.time + dt;
+    move_and_sort(dt);                                     // 2. predicted positions, re-binned
+    add_boundary_candidates(t_new);                        // 3. mirrors and periodic images
+    build_neighbour_lists();                               // 4. neighbour lists
+    compute_corrections();                                 // 5. Bonet-Lok and Laplacian weights
+    compute_shifting(step_size);                           // 6. shifting displacement
+    compute_viscous_terms();                               // 7. lap u^n, grad u^n
+    if (polymer)
+      update_polymer_stress(dt);                           // 8. conformation, polymer force
+    predict_velocity(dt);                                  // 9. u*, div u*
+    solve_pressure(t_new);                                 // 10. pressure Poisson equation
+    project_and_move(dt, t_new);                           // 11. u^{n+1}, r^{n+1}
+    state.time = t_new;
+    ++state.step;
+    if (state.step == 1 && !parameters.output.test_mode)
+      report_ghost_exchange();
+  }
+
+
+
+  TimeStep
+  Simulation::Implementation::choose_time_step()
+  {
+    TimerOutput::Scope scope(*timer, "time step");
+    const TimeStep     step_size = time_step->compute(real, layout.n_properties, velocity_offset, *body_force,
+                                                  state.time, state.step, state.next_output_time);
+    state.last_dt                = step_size.dt;
+    // Verlet: weight of the pressure gradient of the step's start (the
+    // first step of a run has none and is an Euler step)
+    start_weight = verlet && state.step > 0 ? 0.5 : 0.0;
+    return step_size;
+  }
+
+
+
+  void
+  Simulation::Implementation::move_and_sort(const double dt)
+  {
+    TimerOutput::Scope scope(*timer, "sort and ghosts");
+    const unsigned int np = layout.n_properties;
+    // the start's acceleration f - grad p^n, which Verlet's positions use
+    body_force->set_time(state.time);
+    const auto start_acceleration = [&](const Point2 &x, const double *props) {
+      const double *g = props + pressure_gradient_offset;
+      return Vector2(body_force->value(x) - Vector2({g[0], g[1]}));
+    };
+    // predicted positions r* = r^n + dt u^n (Verlet: + dt^2/2 (f - grad p^n))
+    std::vector<Point2> &x = real.position;
+    x.resize(real.n_local);
+    // the largest move in units of the background cell width: deal.II's
+    // sort drops a particle that lands beyond the neighbouring cells
+    // without a trace, so such a step must stop before it. (Half a cell:
+    // the handler placed the particle at the last step's r*, which the
+    // projection and the shifting moved a little since.)
+    const auto cell        = particles->cell_width();
+    double     cells_moved = 0;
+    for (unsigned int i = 0; i < real.n_local; ++i)
+      {
+        const double *props = &real.properties[std::size_t(i) * np];
+        const double *u     = props + velocity_offset;
+        Vector2       d     = dt * Vector2({u[0], u[1]});
+        if (start_weight != 0)
+          d += 0.5 * dt * dt * start_acceleration(x[i], props);
+        x[i] += d;
+        cells_moved = std::max(cells_moved, std::max(std::abs(d[0]) / cell[0], std::abs(d[1]) / cell[1]));
+      }
+    cells_moved = Utilities::MPI::max(cells_moved, communicator);
+    if (!(cells_moved < 0.5))
+      {
+        std::ostringstream message;
+        message << "A particle would move " << cells_moved << " background cells (width " << cell[0] << " x "
+                << cell[1] << "; at most 0.5 are allowed) in step " << state.step + 1
+                << ", t = " << state.time + dt << " (dt = " << dt
+                << "): the time step is too long for the particle speeds (subsection Time: 'CFL coefficient', "
+                   "'Viscous coefficient', 'Maximum time step').";
+        throw RunFailure(message.str());
+      }
+    reflect_escapees(*geometry, kernel.support_radius(), real.n_local, x);
+    real.properties.resize(std::size_t(real.n_local) * np);
+    particles->scatter(x, real.properties);
+    particles->sort();
+    particles->gather(real);
+
+    // u^n of the real particles; r^n = r* - dt u^n of the owned ones
+    const unsigned int n_local = real.n_local;
+    const unsigned int n_real  = real.size();
+    u_old.resize(n_real);
+    for (unsigned int i = 0; i < n_real; ++i)
+      u_old[i] = Vector2({real.properties[std::size_t(i) * np + velocity_offset],
+                          real.properties[std::size_t(i) * np + velocity_offset + 1]});
+    x_old.resize(n_local);
+    for (unsigned int i = 0; i < n_local; ++i)
+      {
+        x_old[i] = real.position[i] - dt * u_old[i];
+        // (a position-dependent force is taken at this estimate of r^n, off
+        // by dt^2/2 |a|, so x_old is off by about dt^4/4 |a| |grad f|; from
+        // the wrapped r*, which assumes a periodic f across periodic sides)
+        if (start_weight != 0)
+          x_old[i] -= 0.5 * dt * dt * start_acceleration(x_old[i], &real.properties[std::size_t(i) * np]);
+      }
+  }
+
+
+
+  void
+  Simulation::Implementation::add_boundary_candidates(const double t)
+  {
+    TimerOutput::Scope scope(*timer, "mirrors");
+    const double       support = kernel.support_radius();
+    candidates.reset(real.position, real.id, real.n_local);
+    body_force->set_time(t);
+    mirrors::add_mirrors(
+      *geometry, support, t, [&](const Point2 &x) { return body_force->value(x); }, candidates);
+    if (wall_curvature)
+      correct_wall_mirrors(real, layout.n_properties, pressure_gradient_offset, *body_force, viscosity, candidates);
+    Point2 lo, hi;
+    if (candidates.owned_bounding_box(support, lo, hi))
+      mirrors::add_periodic_images(*geometry, lo, hi, candidates);
+    n_mirrors = candidates.size() - real.size();
+  }
+
+
+
+  void
+  Simulation::Implementation::build_neighbour_lists()
+  {
+    TimerOutput::Scope scope(*timer, "neighbour lists");
+    // the shifting's concentration gradient is formed with the pairs
+    neighbours.build(candidates, kernel, volume, shifting->concentration_gradient());
+  }
+
+
+
+  void
+  Simulation::Implementation::compute_corrections()
+  {
+    TimerOutput::Scope scope(*timer, "corrections");
+    const auto &       d = parameters.discretisation;
+    // The viscous Laplacian's weights are stored only if the PPE uses them;
+    // otherwise they are applied to u^n as they are formed, with grad u^n
+    // (the ALE term, the polymer update) in the same pass.
+    if (same_laplacian)
+      operators::compute_corrections(neighbours, laplacian_type, h, d.morris_regulariser, nullptr, nullptr, nullptr,
+                                     d.gradient_weight);
+    else
+      {
+        const bool need_velocity_gradient = (parameters.physics.ale_correction && shifting->enabled()) || polymer;
+        candidates.expand_velocity(u_old, u_cand);
+        operators::compute_corrections(neighbours, laplacian_type, h, d.morris_regulariser, &u_cand, &lap_u,
+                                       need_velocity_gradient ? &grad_u : nullptr, d.gradient_weight);
+      }
+  }
+
+
+
+  void
+  Simulation::Implementation::compute_shifting(const TimeStep &step_size)
+  {
+    TimerOutput::Scope scope(*timer, "shifting");
+    max_shift = shifting->compute_displacement(step_size.dt, step_size.cfl_bound, real.n_local, delta_r);
+  }
+
+
+
+  void
+  Simulation::Implementation::compute_viscous_terms()
+  {
+    // (without the same Laplacian, the corrections' pass formed both)
+    if (!same_laplacian)
+      return;
+    TimerOutput::Scope scope(*timer, "viscous terms");
+    candidates.expand_velocity(u_old, u_cand);
+    if ((parameters.physics.ale_correction && shifting->enabled()) || polymer)
+      operators::laplacian_and_velocity_gradient(neighbours, u_cand, lap_u, grad_u);
+    else
+      operators::laplacian(neighbours, u_cand, lap_u);
+  }
+
+
+
+  void
+  Simulation::Implementation::update_polymer_stress(const double dt)
+  {
+    TimerOutput::Scope scope(*timer, "polymer stress");
+    polymer->update(dt, state.step, state.time, candidates, neighbours, grad_u, delta_r, *particles, real);
+  }
+
+
+
+  void
+  Simulation::Implementation::predict_velocity(const double dt)
+  {
+    TimerOutput::Scope scope(*timer, "prediction");
+    const unsigned int n_local = real.n_local;
+    // the ALE term u_s . grad u^n of the shifting
+    const bool ale = parameters.physics.ale_correction && shifting->enabled();
+    u_star.resize(real.size());
+    for (unsigned int i = 0; i < n_local; ++i)
+      {
+        u_star[i] = u_old[i] + dt * momentum_viscosity * lap_u[i];
+        if (polymer)
+          u_star[i] += dt * polymer->force()[i];
+        if (ale)
+          u_star[i] += grad_u[i] * delta_r[i];
+      }
+    particles->update_ghosts(u_star);
+    candidates.expand_velocity(u_star, u_cand);
+    operators::divergence(neighbours, u_cand, div_u);
+    for (unsigned int i = 0; i < n_local; ++i)
+      div_u[i] /= dt;
+  }
+
+
+
+  void
+  Simulation::Implementation::solve_pressure(const double t_new)
+  {
+    const unsigned int np = layout.n_properties;
+    pressure.resize(real.size());
+    for (unsigned int i = 0; i < real.n_local; ++i)
+      pressure[i] = extrapolate_pressure ? 2 * real.properties[std::size_t(i) * np + pressure_offset] -
+                                             real.properties[std::size_t(i) * np + previous_pressure_offset] :
+                                           real.properties[std::size_t(i) * np + pressure_offset];
+    // the PPE's weights: the viscous Laplacian's, or Morris weights formed during the assembly
+    operators::LaplacianWeights pressure_weights;
+    if (same_laplacian)
+      pressure_weights.stored = &neighbours.L;
+    else
+      pressure_weights.morris_eta_h2 = parameters.discretisation.morris_regulariser * h * h;
+    last_solve = pressure_solver.solve(neighbours, pressure_weights, candidates, real.row, real.id, div_u,
+                                       !geometry->has_open_patches(), pressure, *timer);
+    state.n_structure_rebuilds += last_solve.structure_rebuilt ? 1 : 0;
+    if (!last_solve.converged)
+      {
+        std::ostringstream message;
+        message << "pressure solve did not converge at step " << state.step + 1 << ", t = " << t_new << ": "
+                << last_solve.iterations << " iterations, relative residual " << last_solve.residual
+                << " > tolerance " << parameters.pressure_solver.tolerance;
+        // the residual is global: every rank decides alike
+        if (parameters.pressure_solver.on_failure != OnNonConvergence::warn)
+          throw RunFailure(message.str() + " (subsection Pressure solver: 'Tolerance', 'Maximum iterations', "
+                                           "'On non-convergence = warn' to continue)");
+        pcout << "Warning: " << message.str() << std::endl;
+      }
+  }
+
+
+
+  void
+  Simulation::Implementation::project_and_move(const double dt, const double t_new)
+  {
+    TimerOutput::Scope scope(*timer, "projection");
+    const unsigned int np      = layout.n_properties;
+    const unsigned int n_local = real.n_local;
+    particles->update_ghosts(pressure, 1);
+    candidates.expand_pressure(pressure, p_cand);
+    operators::gradient(neighbours, p_cand, grad_p);
+    body_force->set_time(t_new);
+    unsigned int bad_id = std::numeric_limits<unsigned int>::max();
+    for (unsigned int i = 0; i < n_local; ++i)
+      {
+        const Vector2 f     = body_force->value(real.position[i]);
+        double *      props = &real.properties[std::size_t(i) * np];
+        // (Verlet: grad p^n is still in the properties; it is replaced by grad p^{n+1} below)
+        const Vector2 grad_p_start =
+          start_weight == 0 ? Vector2() :
+                              Vector2({props[pressure_gradient_offset], props[pressure_gradient_offset + 1]});
+        // (with start_weight = 0 the Euler step, bitwise: 1 * g = g and x - 0 = x)
+        const Vector2 u_new = u_star[i] + dt * (f - (1 - start_weight) * grad_p[i] - start_weight * grad_p_start);
+        if (!(std::isfinite(u_new[0]) && std::isfinite(u_new[1]) && std::isfinite(pressure[i])))
+          bad_id = std::min(bad_id, real.id[i]);
+        real.position[i] = x_old[i] + 0.5 * dt * (u_old[i] + u_new) + delta_r[i];
+        // stored wrapped, as the particle handler holds it, so that a run
+        // resumed from a checkpoint continues from identical numbers
+        geometry->wrap(real.position[i]);
+        props[velocity_offset]     = u_new[0];
+        props[velocity_offset + 1] = u_new[1];
+        if (extrapolate_pressure)
+          props[previous_pressure_offset] = props[pressure_offset];
+        props[pressure_offset] = pressure[i];
+        if (store_pressure_gradient)
+          {
+            props[pressure_gradient_offset]     = grad_p[i][0];
+            props[pressure_gradient_offset + 1] = grad_p[i][1];
+          }
+      }
+    bad_id = Utilities::MPI::min(bad_id, communicator);
+    if (bad_id != std::numeric_limits<unsigned int>::max())
+      throw RunFailure("Non-finite velocity or pressure at step " + std::to_string(state.step + 1) + ", t = " +
+                       std::to_string(t_new) + ", first at particle id " + std::to_string(bad_id) + ".");
+    real.position.resize(n_local);
+    real.properties.resize(std::size_t(n_local) * np);
+    real.n_ghost = 0;
+    particles->scatter(real.position, real.properties);
+  }
+
+
+
+  void
+  Simulation::Implementation::report_ghost_exchange() const
+  {
+    const auto         g      = particles->ghost_statistics();
+    const auto         ghosts = Utilities::MPI::gather(communicator, g.n_ghost);
+    const auto         bytes  = Utilities::MPI::gather(communicator, g.gather_bytes_sent + g.update_bytes_sent);
+    std::ostringstream line;
+    line << "ghost exchange: ghosts=";
+    for (const auto n : ghosts)
+      line << ' ' << n;
+    line << ", bytes per step=";
+    for (const auto n : bytes)
+      line << ' ' << n;
+    pcout << line.str() << std::endl;
+  }
+} // namespace veisph

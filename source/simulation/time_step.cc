@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#include <deal.II/base/utilities.h>
+
+#include <veisph/core/run_failure.h>
+#include <veisph/simulation/time_step.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace veisph
+{
+  TimeStepControl::TimeStepControl(const MPI_Comm comm, const TimeParameters &parameters, const double h,
+                                   const double viscosity, const double elastic_wave_speed, const double diffusivity)
+    : communicator(comm)
+    , parameters(parameters)
+    , h(h)
+    , viscosity(viscosity)
+    , elastic_wave_speed(elastic_wave_speed)
+    , diffusivity(diffusivity)
+  {}
+
+
+
+  TimeStep
+  TimeStepControl::compute(const RealParticles &real, const unsigned int n_properties,
+                           const unsigned int velocity_offset, BodyForce &force, const double time,
+                           const unsigned int step, const double next_output_time) const
+  {
+    double umax = 0, fmax = 0;
+    force.set_time(time);
+    for (unsigned int i = 0; i < real.n_local; ++i)
+      {
+        const double *u = &real.properties[std::size_t(i) * n_properties + velocity_offset];
+        umax            = std::max(umax, u[0] * u[0] + u[1] * u[1]);
+        if (!force.is_constant())
+          {
+            const Vector2 f = force.value(real.position[i]);
+            fmax            = std::max(fmax, f[0] * f[0] + f[1] * f[1]);
+          }
+      }
+    if (force.is_constant())
+      fmax = force.constant_value().norm_square();
+    umax          = std::sqrt(dealii::Utilities::MPI::max(umax, communicator));
+    fmax          = std::sqrt(dealii::Utilities::MPI::max(fmax, communicator));
+    const auto &t = parameters;
+    // umax is global: every rank decides alike
+    if (!(std::isfinite(umax) && umax <= t.maximum_speed))
+      throw RunFailure("Velocity blow-up: max |u| = " + std::to_string(umax) + " exceeds 'Maximum speed' (" +
+                       std::to_string(t.maximum_speed) + ", subsection Time) after step " + std::to_string(step) +
+                       ", t = " + std::to_string(time) + ".");
+    TimeStep result;
+    double   dt      = std::min(t.maximum_time_step, t.viscous_coefficient * h * h / viscosity);
+    result.cfl_bound = t.cfl_coefficient * h / std::max(umax, 1e-10);
+    dt               = std::min(dt, result.cfl_bound);
+    if (fmax > 0)
+      dt = std::min(dt, t.force_coefficient * std::sqrt(h / fmax));
+    if (elastic_wave_speed > 0)
+      {
+        dt = std::min(dt, t.elastic_coefficient * h / elastic_wave_speed);
+        // the explicit conformation diffusion: the viscous limit with kappa
+        if (diffusivity > 0)
+          dt = std::min(dt, t.viscous_coefficient * h * h / diffusivity);
+      }
+    // land exactly on output times and the end time
+    const double next_stop = std::min(next_output_time, t.end_time);
+    if (next_stop - time < dt * (1 + 1e-9))
+      dt = next_stop - time;
+    else if (next_stop - time < 2 * dt)
+      dt = 0.5 * (next_stop - time);
+    result.dt = dt;
+    return result;
+  }
+} // namespace veisph
