@@ -76,6 +76,101 @@ checkpoint; 2 any other error (all ranks are ended).
 
 
 
+namespace
+{
+  /** What the command line asks for. */
+  struct CommandLine
+  {
+    bool                     help             = false;
+    bool                     print_parameters = false;
+    std::string              file;
+    std::vector<std::string> overrides;
+  };
+
+  CommandLine
+  parse_command_line(int argc, char **argv)
+  {
+    using namespace dealii;
+    CommandLine line;
+    for (int a = 1; a < argc; ++a)
+      {
+        const std::string arg = argv[a];
+        if (arg == "--help" || arg == "-h")
+          line.help = true;
+        else if (arg == "--print-parameters")
+          line.print_parameters = true;
+        else if (arg == "--set")
+          {
+            AssertThrow(a + 1 < argc, ExcMessage("Invalid input: --set needs an argument \"Subsection/Entry=value\""));
+            line.overrides.push_back(argv[++a]);
+          }
+        else if (arg.rfind("--set=", 0) == 0)
+          line.overrides.push_back(arg.substr(6));
+        else if (arg == "--resume")
+          {
+            AssertThrow(a + 1 < argc, ExcMessage("Invalid input: --resume needs a checkpoint or output directory"));
+            line.overrides.push_back(std::string("Checkpoint/Resume from=") + argv[++a]);
+          }
+        else if (arg.rfind("--", 0) == 0)
+          {
+            AssertThrow(false, ExcMessage("Invalid input: unknown option <" + arg + ">; see --help"));
+          }
+        else
+          {
+            AssertThrow(line.file.empty(), ExcMessage("Invalid input: more than one case file given (<" + line.file +
+                                                      "> and <" + arg + ">)"));
+            line.file = arg;
+          }
+        if (line.help)
+          break;
+      }
+    return line;
+  }
+
+
+
+  /**
+   * Read the case file of @p line (or the embedded default case) into
+   * @p prm and apply the overrides; @p original gets the input as given (with
+   * the overrides as comments), @p source its name.
+   */
+  void
+  read_case(const CommandLine &line, const unsigned int rank, dealii::ParameterHandler &prm, std::string &original,
+            std::string &source)
+  {
+    using namespace dealii;
+    if (line.file.empty())
+      {
+        source   = "<embedded default case>";
+        original = veisph::default_case_prm;
+        if (rank == 0)
+          std::cout << "No case file given: running the embedded default case (Newtonian Poiseuille start-up, "
+                       "dx = 1/20, t = 0.3). See --help."
+                    << std::endl;
+        prm.parse_input_from_string(original, source);
+      }
+    else
+      {
+        source = line.file;
+        std::ifstream in(line.file);
+        AssertThrow(in.good(), ExcMessage("Invalid input: cannot open the case file <" + line.file + ">"));
+        std::stringstream text;
+        text << in.rdbuf();
+        original = text.str();
+        prm.parse_input(line.file);
+      }
+    for (const auto &o : line.overrides)
+      {
+        apply_override(prm, o);
+        original += "\n# command-line override: --set \"" + o + "\"";
+      }
+    if (!line.overrides.empty())
+      original += "\n";
+  }
+} // namespace
+
+
+
 int
 main(int argc, char **argv)
 {
@@ -89,82 +184,23 @@ main(int argc, char **argv)
   // an error is raised on all ranks alike: report it once and exit cleanly.
   try
     {
-      std::string              file;
-      std::vector<std::string> overrides;
-      bool                     print_parameters = false;
-      for (int a = 1; a < argc; ++a)
+      const CommandLine line = parse_command_line(argc, argv);
+      if (line.help)
         {
-          const std::string arg = argv[a];
-          if (arg == "--help" || arg == "-h")
-            {
-              if (rank == 0)
-                std::cout << usage;
-              return 0;
-            }
-          else if (arg == "--print-parameters")
-            print_parameters = true;
-          else if (arg == "--set")
-            {
-              AssertThrow(a + 1 < argc, ExcMessage("Invalid input: --set needs an argument \"Subsection/Entry=value\""));
-              overrides.push_back(argv[++a]);
-            }
-          else if (arg.rfind("--set=", 0) == 0)
-            overrides.push_back(arg.substr(6));
-          else if (arg == "--resume")
-            {
-              AssertThrow(a + 1 < argc, ExcMessage("Invalid input: --resume needs a checkpoint or output directory"));
-              overrides.push_back(std::string("Checkpoint/Resume from=") + argv[++a]);
-            }
-          else if (arg.rfind("--", 0) == 0)
-            {
-              AssertThrow(false, ExcMessage("Invalid input: unknown option <" + arg + ">; see --help"));
-            }
-          else
-            {
-              AssertThrow(file.empty(), ExcMessage("Invalid input: more than one case file given (<" + file + "> and <" +
-                                                   arg + ">)"));
-              file = arg;
-            }
+          if (rank == 0)
+            std::cout << usage;
+          return 0;
         }
-
       ParameterHandler prm;
       veisph::Parameters::declare(prm);
-      if (print_parameters)
+      if (line.print_parameters)
         {
           if (rank == 0)
             prm.print_parameters(std::cout, ParameterHandler::PRM);
           return 0;
         }
-
       std::string original, source;
-      if (file.empty())
-        {
-          source   = "<embedded default case>";
-          original = veisph::default_case_prm;
-          if (rank == 0)
-            std::cout << "No case file given: running the embedded default case (Newtonian Poiseuille start-up, "
-                         "dx = 1/20, t = 0.3). See --help."
-                      << std::endl;
-          prm.parse_input_from_string(original, source);
-        }
-      else
-        {
-          source = file;
-          std::ifstream in(file);
-          AssertThrow(in.good(), ExcMessage("Invalid input: cannot open the case file <" + file + ">"));
-          std::stringstream text;
-          text << in.rdbuf();
-          original = text.str();
-          prm.parse_input(file);
-        }
-      for (const auto &o : overrides)
-        {
-          apply_override(prm, o);
-          original += "\n# command-line override: --set \"" + o + "\"";
-        }
-      if (!overrides.empty())
-        original += "\n";
-
+      read_case(line, rank, prm, original, source);
       veisph::Parameters parameters;
       parameters.parse(prm, source);
       std::ostringstream used;

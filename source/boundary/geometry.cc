@@ -65,6 +65,18 @@ namespace veisph
       geometry_error(source, "Patch velocities", "one expression per patch is needed (" + std::to_string(n) +
                                                    "), " + std::to_string(velocities.size()) + " given");
 
+    build_polygon(nodes, types, velocities);
+    check_periodic_partners(nodes, types, partners);
+    check_circles();
+  }
+
+
+
+  void
+  Geometry::build_polygon(const std::vector<Point2> &nodes, const std::vector<PatchType> &types,
+                          const std::vector<std::function<double(const Point2 &, const double)>> &velocities)
+  {
+    const unsigned int n = nodes.size();
     lower_corner = nodes[0];
     upper_corner = nodes[0];
     double area2 = 0;
@@ -98,8 +110,16 @@ namespace veisph
             segments_intersect(patches[k].a, patches[k].b, patches[l].a, patches[l].b))
           geometry_error(source, "Nodes", "patches " + std::to_string(k + 1) + " and " + std::to_string(l + 1) +
                                             " intersect: the polygon must not cross itself");
+  }
 
-    // Periodic partners: opposite, axis-aligned box sides of equal length.
+
+
+  void
+  Geometry::check_periodic_partners(const std::vector<Point2> &nodes, const std::vector<PatchType> &types,
+                                    const std::vector<int> &partners)
+  {
+    // opposite, axis-aligned box sides of equal length
+    const unsigned int n = nodes.size();
     for (unsigned int k = 0; k < n; ++k)
       {
         Patch &p = patches[k];
@@ -143,8 +163,15 @@ namespace veisph
                                                   " must be a whole side of the bounding box of the polygon");
         periodic[d] = true;
       }
+  }
 
-    // Circles: inside the domain, not cutting walls, not overlapping.
+
+
+  void
+  Geometry::check_circles() const
+  {
+    // inside the domain, not cutting walls, not overlapping
+    const unsigned int n = patches.size();
     for (unsigned int c = 0; c < circles.size(); ++c)
       {
         const Circle &ci = circles[c];

@@ -14,6 +14,7 @@ namespace veisph
   NeighbourList::build(const CandidateSet &candidates, const Kernel &kernel, const double volume,
                        ConcentrationGradient *concentration_gradient)
   {
+    constexpr int      reach   = bin_reach;
     const unsigned int n_local = candidates.n_local;
     const double       support = kernel.support_radius();
     const double       s2      = support * support;
@@ -29,67 +30,9 @@ namespace veisph
     if (n_local == 0)
       return;
 
-    // Bins of side support/2 on a grid anchored at the origin, so that the
-    // bins around a particle are the same on every rank; within a bin the
-    // candidates are ordered by key. Scanning the 5x5 bins in a fixed order
-    // then visits neighbours in a partition-independent order. (Half-support
-    // bins test about 6.25 s^2 of area per particle for the pi s^2 that hold
-    // its neighbours, against 9 s^2 with bins of side s.)
-    constexpr int reach = 2;
-    Point2        lo, hi;
-    candidates.owned_bounding_box(0, lo, hi);
-    const double inv = reach / support;
-    long         b_lo[2], b_hi[2];
-    for (unsigned int d = 0; d < dim; ++d)
-      {
-        b_lo[d] = static_cast<long>(std::floor(lo[d] * inv)) - reach;
-        b_hi[d] = static_cast<long>(std::floor(hi[d] * inv)) + reach;
-      }
-    const unsigned int nx = b_hi[0] - b_lo[0] + 1;
-    const unsigned int ny = b_hi[1] - b_lo[1] + 1;
-    AssertThrow(static_cast<double>(nx) * ny < 4e9, dealii::ExcMessage("Neighbour-search grid too large."));
-
-    const unsigned int n_cand  = candidates.size();
-    const unsigned int outside = nx * ny;
-    bin_of.resize(n_cand);
-    bin_start.assign(nx * ny + 1, 0);
-    for (unsigned int c = 0; c < n_cand; ++c)
-      {
-        const Point2 &x  = candidates.position[c];
-        const long    bx = static_cast<long>(std::floor(x[0] * inv)) - b_lo[0];
-        const long    by = static_cast<long>(std::floor(x[1] * inv)) - b_lo[1];
-        if (bx < 0 || by < 0 || bx >= static_cast<long>(nx) || by >= static_cast<long>(ny))
-          {
-            bin_of[c] = outside;
-            continue;
-          }
-        bin_of[c] = bx + nx * by;
-        ++bin_start[bin_of[c] + 1];
-      }
-    for (unsigned int b = 0; b < nx * ny; ++b)
-      bin_start[b + 1] += bin_start[b];
-    bin_entries.resize(bin_start[nx * ny]);
-    {
-      fill.assign(bin_start.begin(), bin_start.end() - 1);
-      for (unsigned int c = 0; c < n_cand; ++c)
-        if (bin_of[c] != outside)
-          bin_entries[fill[bin_of[c]]++] = c;
-      for (unsigned int b = 0; b < nx * ny; ++b)
-        std::sort(bin_entries.begin() + bin_start[b], bin_entries.begin() + bin_start[b + 1],
-                  [&](const unsigned int a, const unsigned int c) { return candidates.key[a] < candidates.key[c]; });
-    }
-
-    // Reserve for the previous count plus a margin, or at the first build for
-    // a full support (pi s^2 / V neighbours; mirrors fill it at walls), so
-    // that push_back rarely doubles the capacity (if it does, or the first
-    // estimate was too generous, the excess is released below).
-    {
-      const double      full     = 3.14159265358979 * s2 / volume;
-      const std::size_t estimate = std::size_t(n_local) * static_cast<std::size_t>(full + 2);
-      const std::size_t wanted   = previous_pairs > 0 ? previous_pairs + previous_pairs / 32 : estimate;
-      neighbour.reserve(wanted);
-      dW.reserve(wanted);
-    }
+    bin_candidates(candidates, support);
+    reserve_pairs(n_local, s2, volume, previous_pairs);
+    const unsigned int nx = bin_nx;
     // Per particle, the candidates of the 5x5 bins within the support are
     // first compacted without a branch (about half of them pass, so a
     // branch on the distance would be mispredicted often), in scan order;
@@ -154,5 +97,80 @@ namespace veisph
         dW.shrink_to_fit();
       }
     B.resize(n_local);
+  }
+
+
+  void
+  NeighbourList::bin_candidates(const CandidateSet &candidates, const double support)
+  {
+    constexpr int reach = bin_reach;
+    // Bins of side support/2 on a grid anchored at the origin, so that the
+    // bins around a particle are the same on every rank; within a bin the
+    // candidates are ordered by key. Scanning the 5x5 bins in a fixed order
+    // then visits neighbours in a partition-independent order. (Half-support
+    // bins test about 6.25 s^2 of area per particle for the pi s^2 that hold
+    // its neighbours, against 9 s^2 with bins of side s.)
+    Point2        lo, hi;
+    candidates.owned_bounding_box(0, lo, hi);
+    const double inv = reach / support;
+    long         b_lo[2], b_hi[2];
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        b_lo[d] = static_cast<long>(std::floor(lo[d] * inv)) - reach;
+        b_hi[d] = static_cast<long>(std::floor(hi[d] * inv)) + reach;
+      }
+    bin_nx                = b_hi[0] - b_lo[0] + 1;
+    const unsigned int nx = bin_nx;
+    const unsigned int ny = b_hi[1] - b_lo[1] + 1;
+    AssertThrow(static_cast<double>(nx) * ny < 4e9, dealii::ExcMessage("Neighbour-search grid too large."));
+
+    const unsigned int n_cand  = candidates.size();
+    const unsigned int outside = nx * ny;
+    bin_of.resize(n_cand);
+    bin_start.assign(nx * ny + 1, 0);
+    for (unsigned int c = 0; c < n_cand; ++c)
+      {
+        const Point2 &x  = candidates.position[c];
+        const long    bx = static_cast<long>(std::floor(x[0] * inv)) - b_lo[0];
+        const long    by = static_cast<long>(std::floor(x[1] * inv)) - b_lo[1];
+        if (bx < 0 || by < 0 || bx >= static_cast<long>(nx) || by >= static_cast<long>(ny))
+          {
+            bin_of[c] = outside;
+            continue;
+          }
+        bin_of[c] = bx + nx * by;
+        ++bin_start[bin_of[c] + 1];
+      }
+    for (unsigned int b = 0; b < nx * ny; ++b)
+      bin_start[b + 1] += bin_start[b];
+    bin_entries.resize(bin_start[nx * ny]);
+    {
+      fill.assign(bin_start.begin(), bin_start.end() - 1);
+      for (unsigned int c = 0; c < n_cand; ++c)
+        if (bin_of[c] != outside)
+          bin_entries[fill[bin_of[c]]++] = c;
+      for (unsigned int b = 0; b < nx * ny; ++b)
+        std::sort(bin_entries.begin() + bin_start[b], bin_entries.begin() + bin_start[b + 1],
+                  [&](const unsigned int a, const unsigned int c) { return candidates.key[a] < candidates.key[c]; });
+    }
+  }
+
+
+
+  void
+  NeighbourList::reserve_pairs(const unsigned int n_local, const double s2, const double volume,
+                               const std::size_t previous_pairs)
+  {
+    // Reserve for the previous count plus a margin, or at the first build for
+    // a full support (pi s^2 / V neighbours; mirrors fill it at walls), so
+    // that push_back rarely doubles the capacity (if it does, or the first
+    // estimate was too generous, the excess is released below).
+    {
+      const double      full     = 3.14159265358979 * s2 / volume;
+      const std::size_t estimate = std::size_t(n_local) * static_cast<std::size_t>(full + 2);
+      const std::size_t wanted   = previous_pairs > 0 ? previous_pairs + previous_pairs / 32 : estimate;
+      neighbour.reserve(wanted);
+      dW.reserve(wanted);
+    }
   }
 } // namespace veisph

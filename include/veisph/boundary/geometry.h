@@ -145,6 +145,20 @@ namespace veisph
     check_resolution(const double support, const double spacing) const;
 
   private:
+    /** The patches of the polygon, its bounding box; checks orientation and self-intersection. */
+    void
+    build_polygon(const std::vector<Point2> &nodes, const std::vector<PatchType> &types,
+                  const std::vector<std::function<double(const Point2 &, const double)>> &velocities);
+
+    /** Periodic partners: mutual, opposite, of equal length, axis-aligned, whole bounding-box sides. */
+    void
+    check_periodic_partners(const std::vector<Point2> &nodes, const std::vector<PatchType> &types,
+                            const std::vector<int> &partners);
+
+    /** Circles: not degenerate, obstacles inside and not cutting walls, no overlaps. */
+    void
+    check_circles() const;
+
     std::vector<Patch>  patches;
     std::vector<Circle> circles;
     Point2              lower_corner;

@@ -128,6 +128,23 @@ namespace veisph
     PairWeights               L;
 
   private:
+    /** Bins of the search grid: a particle's neighbours lie within bin_reach bins in x and y. */
+    static constexpr int bin_reach = 2;
+
+    /**
+     * Sort the candidates into bins of side support/2 on a grid anchored at
+     * the origin (bin_of, bin_start, bin_entries), ordered by key within a
+     * bin; bin_nx bins in x.
+     */
+    void
+    bin_candidates(const CandidateSet &candidates, const double support);
+
+    /** Reserve the pair arrays for the previous count plus a margin, or at the first build for a full support. */
+    void
+    reserve_pairs(const unsigned int n_local, const double s2, const double volume, const std::size_t previous_pairs);
+
+    /** Bins of the search grid in x. */
+    unsigned int bin_nx = 0;
     /** The candidate positions the list was built from. */
     const std::vector<Point2> *position = nullptr;
     /** The kernel the list was built with (a copy: it is small). */
