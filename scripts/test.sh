@@ -1,7 +1,7 @@
 #!/bin/bash
 # SPDX-License-Identifier: LGPL-2.1-or-later
 # Runs the whole test suite (ctest) in build/. Extra arguments go to ctest,
-# e.g. `bash scripts/test.sh -L quick` or `-R neighbours`.
+# e.g. `bash scripts/test.sh -LE slow` (without the lid-driven-cavity runs) or `-R neighbours`.
 set -euo pipefail
 cd "$(dirname "$0")/../build"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1

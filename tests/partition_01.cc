@@ -7,8 +7,8 @@
 // whose particles carry the previous step's pressure gradient across ranks
 // (measured: 5.8e-11 and 1.8e-16), the Taylor-Green case once more with
 // the PPE operator's weights in single precision (measured: 7.1e-11), and with
-// Euler steps (measured: 1.1e-10; 2e-12 before the AVX2 PPE product of
-// session 6).
+// Euler steps (measured: 1.1e-10 with the AVX2 PPE product, 2e-12 with the
+// scalar one).
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>

@@ -32,18 +32,18 @@ namespace veisph
     prm.enter_subsection("Pressure solver");
     {
       prm.declare_entry("Tolerance", "1e-8", Patterns::Double(0), "Relative residual |Ap-b|/|b| to reach.");
-      prm.declare_entry("Maximum iterations", "1000", Patterns::Integer(1), "BiCGStab iteration limit.");
+      prm.declare_entry("Maximum iterations", "1000", Patterns::Integer(1), "Iteration limit of the Krylov solver (BiCGStab or CG) per step.");
       prm.declare_entry("Initial guess", "previous", Patterns::Selection(initial_guess_names.pattern()),
-                        "Start BiCGStab from the previous step's pressure, from zero (the reference), or from the "
+                        "Start the Krylov solver from the previous step's pressure, from zero (the reference), or from the "
                         "linear extrapolation 2 p^n - p^(n-1) of the last two (particles then also store "
                         "p^(n-1)).");
       prm.declare_entry("On non-convergence", "stop", Patterns::Selection(on_non_convergence_names.pattern()),
                         "What a pressure solve that misses the tolerance does.");
       prm.declare_entry("Preconditioner", "jacobi", Patterns::Selection(preconditioner_names.pattern()),
-                        "Preconditioner of BiCGStab: point Jacobi (the reference's choice) or Trilinos ML "
+                        "Preconditioner of the Krylov solver: point Jacobi (the reference's choice) or Trilinos ML "
                         "algebraic multigrid.");
       prm.declare_entry("Operator", "matrix-free", Patterns::Selection("matrix-free|matrix"),
-                        "How BiCGStab applies the PPE operator: straight from the neighbour list "
+                        "How the Krylov solver applies the PPE operator: straight from the neighbour list "
                         "('matrix-free', no sparse matrix with Jacobi) or as an assembled Trilinos sparse matrix "
                         "('matrix'). AMG always assembles the matrix for its hierarchy.");
       prm.declare_entry("Operator precision", "double", Patterns::Selection("double|single"),

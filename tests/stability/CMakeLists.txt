@@ -16,7 +16,7 @@ ENDFOREACH()
 # beta = 0.5, Wi = 1, dx = 1/30, conformation diffusivity 1e-3, to t = 20), one rank: the plain
 # formulation loses positive definiteness and is reported (measured: t = 13.78), and the log
 # formulation reaches a steady state. Bounds of the log run against what was measured
-# (doc/benchmarks.md, session 6): min eigenvalue of A >= 0.1 (0.186), max tr A <= 100 (70.2),
+# (doc/benchmarks.md, lid-driven cavity): min eigenvalue of A >= 0.1 (0.186), max tr A <= 100 (70.2),
 # max |u| <= 1, the lid's speed (0.867; the plain run reached 358 before it failed), and from
 # t = 10 on the kinetic energy in [0.0105, 0.0122] (0.01121-0.01153). About 3.5 and 2.5 minutes
 # on an idle core: labelled slow.

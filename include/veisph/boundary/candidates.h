@@ -83,7 +83,7 @@ namespace veisph
 
     /**
      * Expand a per-real-particle tensor (the polymer stress) to all
-     * candidates with the reference code's mirror rules (method.md section 8):
+     * candidates with the reference code's mirror rules ('Physics/Mirror stress = reflect'):
      * periodic images copy it; a wall or circle mirror writes it in the frame
      * Q = [n t], negates the normal row (T_nn, T_nt) and rotates back, so
      * that the momentum sums see an even reflection of the shear and normal

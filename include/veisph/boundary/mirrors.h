@@ -12,8 +12,9 @@
 namespace veisph
 {
   /**
-   * Mirror particles and periodic images (VEISPH description section IV,
-   * method.md section 8, without the reference code's listed bugs).
+   * Mirror particles and periodic images (VEISPH description section IV; the
+   * reference code's rules, with its inconsistent moving-corner rule
+   * replaced as described below).
    *
    * Rules, for a real particle at distance 0 < d <= support from a boundary:
    * - wall patch (foot point between the patch ends): mirror at x - 2 d n,

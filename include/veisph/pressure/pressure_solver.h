@@ -23,23 +23,26 @@ namespace veisph
 {
   /**
    * The pressure Poisson equation <lap p>_i = b_i, one row per owned
-   * particle, assembled from the neighbour list into a
-   * TrilinosWrappers::SparseMatrix: row i has diagonal -sum_j L_ij and
-   * L_ij in the column of the source particle of neighbour j (mirrors and
-   * periodic images fold into their parent's column); a mirror's known
-   * pressure offset moves to the right-hand side, b_i -= L_ij dp_j.
+   * particle: row i has diagonal -sum_j L_ij and L_ij in the column of the
+   * source particle of neighbour j (mirrors and periodic images fold into
+   * their parent's column); a mirror's known pressure offset moves to the
+   * right-hand side, b_i -= L_ij dp_j. The operator is applied from the
+   * neighbour list (MatrixFreeLaplacian, the default) or as an assembled
+   * Trilinos matrix (PpeMatrix; always for AMG).
    *
-   * Solved with deal.II's SolverBicgstab on Trilinos vectors with Trilinos'
-   * point-Jacobi preconditioner (AztecOO's BiCGStab with Jacobi is broken in
-   * deal.II 9.4, see doc/design.md). Without open patches the pressure is
-   * determined up to a constant: by default ('Null space = mean') the
-   * constant mode gets the mean diagonal entry as its eigenvalue through the
-   * rank-one term sigma mean(p) 1, so the system is regular and no worse
-   * conditioned than its other modes; with 'pin' the particle with the
-   * smallest global id is pinned to p = 0 (its row becomes the identity).
-   * The output pressure is zero at that particle either way. BiCGStab checks
-   * its recursive residual; the true residual |Ap - b|/|b| is computed after
-   * every solve, and the solve continues while it misses the tolerance.
+   * Solved with deal.II's SolverBicgstab or, where the operator is
+   * symmetric, conjugate gradients ('Pressure solver/Method'), on Trilinos
+   * vectors, with point Jacobi or ML AMG (AztecOO's BiCGStab with Jacobi is
+   * broken in deal.II 9.4, see doc/design.md). Without open patches the
+   * pressure is determined up to a constant: by default ('Null space =
+   * mean') the constant mode gets the mean diagonal entry as its eigenvalue
+   * through the rank-one term sigma mean(p) 1, so the system is regular and
+   * no worse conditioned than its other modes; with 'pin' the particle with
+   * the smallest global id is pinned to p = 0 (its row becomes the
+   * identity). The output pressure is zero at that particle either way. The
+   * Krylov solver checks its recursive residual; the true residual
+   * |Ap - b|/|b| is computed after every solve, and the solve continues
+   * while it misses the tolerance.
    */
   class PressureSolver
   {

@@ -80,7 +80,8 @@ namespace veisph
     /**
      * One step of length @p dt of the log-conformation equation
      *   dPsi/dt = Omega Psi - Psi Omega + 2 B - (1/Wi) [relaxation],
-     * split as in method.md section 7:
+     * split as the reference code splits it (the upper-convected part first,
+     * then the relaxation in the eigenbasis):
      *
      * 1. upper-convected part, explicit Euler:
      *    Psi** = Psi + dt log_conformation_rate(Psi, grad_u);
