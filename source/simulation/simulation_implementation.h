@@ -110,7 +110,7 @@ namespace veisph
     /** 7. lap u^n and grad u^n where the corrections did not form them. */
     void
     compute_viscous_terms();
-    /** 8. The conformation update and the polymer force (viscoelastic scenes). */
+    /** 8. The conformation update and the polymer force (viscoelastic scenes; nothing otherwise). */
     void
     update_polymer_stress(const double dt);
     /** 9. u* = u^n + dt [nu lap u^n + polymer force] (+ the ALE term), its ghosts and <div u*>/dt. */

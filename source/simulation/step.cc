@@ -30,8 +30,7 @@ namespace veisph
     compute_corrections();                                 // 5. Bonet-Lok and Laplacian weights
     compute_shifting(step_size);                           // 6. shifting displacement
     compute_viscous_terms();                               // 7. lap u^n, grad u^n
-    if (polymer)
-      update_polymer_stress(dt);                           // 8. conformation, polymer force
+    update_polymer_stress(dt);                             // 8. conformation, polymer force
     predict_velocity(dt);                                  // 9. u*, div u*
     solve_pressure(t_new);                                 // 10. pressure Poisson equation
     project_and_move(dt, t_new);                           // 11. u^{n+1}, r^{n+1}
@@ -206,6 +205,8 @@ namespace veisph
   void
   Simulation::Implementation::update_polymer_stress(const double dt)
   {
+    if (!polymer)
+      return;
     TimerOutput::Scope scope(*timer, "polymer stress");
     polymer->update(dt, state.step, state.time, candidates, neighbours, grad_u, delta_r, *particles, real);
   }

@@ -33,7 +33,8 @@ namespace veisph
                         "gradient', -V W'(r)/r, which the pairs store already, so that no kernel is evaluated "
                         "again (Oldroyd-B channel at dx = 1/30: corrections 1.01 -> 0.65 us per particle-step; "
                         "mean L2 error 5.34e-3 -> 5.42e-3; Newtonian Poiseuille errors about 20% larger, both "
-                        "second order; prm/poiseuille.prm uses it). Needs 'Laplacian = consistent'. doc/performance.md, sections 9 and 10.");
+                        "second order; prm/poiseuille.prm uses it). Needs 'Laplacian = consistent'. doc/performance.md, "
+                        "'Corrections'.");
       prm.declare_entry("Morris regulariser", "0.01", Patterns::Double(0),
                         "eta in L_ij = -2 r.G/(r^2 + eta h^2) of the Morris Laplacian (0.01 in the reference).");
       prm.declare_entry("Wall curvature correction", "true", Patterns::Bool(),
