@@ -7,8 +7,8 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
-#include <veisph/simulation/parameters.h>
 #include <veisph/core/run_failure.h>
+#include <veisph/simulation/parameters.h>
 #include <veisph/simulation/simulation.h>
 
 #include <chrono>
@@ -53,8 +53,8 @@ checkpoint; 2 any other error (all ranks are ended).
     const auto eq = setting.find('=');
     AssertThrow(eq != std::string::npos && eq > 0,
                 dealii::ExcMessage("Invalid input: --set expects \"Subsection/Entry=value\", got <" + setting + ">"));
-    const std::string path  = setting.substr(0, eq);
-    const std::string value = setting.substr(eq + 1);
+    const std::string        path  = setting.substr(0, eq);
+    const std::string        value = setting.substr(eq + 1);
     std::vector<std::string> parts;
     std::stringstream        ss(path);
     for (std::string item; std::getline(ss, item, '/');)

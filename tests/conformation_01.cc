@@ -51,13 +51,12 @@ namespace
         const Sym    Psi          = to_sym(conformation::log(A));
         const double log_trace    = std::abs(Psi.xx + Psi.yy - std::log(lambda[0] * lambda[1]));
         const bool   min_ev_agree = conformation::min_eigenvalue(A) == lambda[1];
-        std::cout << c.name << ": lambda = " << sci(lambda[0], 6) << ", " << sci(lambda[1], 6)
-                  << "; A v = lambda v " << verdict(std::max(residual, trace_error), 1e-14) << " ("
-                  << sci(std::max(residual, trace_error)) << "), orthonormal rotation "
-                  << verdict(orthonormality < 1e-15 && rotation) << ", ordered " << verdict(ordered)
-                  << ", min_eigenvalue " << verdict(min_ev_agree) << "; |exp(log A) - A|/|A| = " << sci(round_trip)
-                  << " " << verdict(round_trip, 1e-12) << ", tr log A = ln det A " << verdict(log_trace, 1e-12)
-                  << std::endl;
+        std::cout << c.name << ": lambda = " << sci(lambda[0], 6) << ", " << sci(lambda[1], 6) << "; A v = lambda v "
+                  << verdict(std::max(residual, trace_error), 1e-14) << " (" << sci(std::max(residual, trace_error))
+                  << "), orthonormal rotation " << verdict(orthonormality < 1e-15 && rotation) << ", ordered "
+                  << verdict(ordered) << ", min_eigenvalue " << verdict(min_ev_agree)
+                  << "; |exp(log A) - A|/|A| = " << sci(round_trip) << " " << verdict(round_trip, 1e-12)
+                  << ", tr log A = ln det A " << verdict(log_trace, 1e-12) << std::endl;
       }
     {
       double  lambda[2];
@@ -68,8 +67,8 @@ namespace
                            lambda[1] == 3)
                 << std::endl;
       conformation::eigen_decomposition(to_tensor({1, 0, 4}), lambda, v);
-      std::cout << "diag(1, 4): ordered lambda = " << fix(lambda[0], 1) << ", " << fix(lambda[1], 1)
-                << ", v_0 = (" << fix(v[0][0], 1) << ", " << fix(v[0][1], 1) << ") "
+      std::cout << "diag(1, 4): ordered lambda = " << fix(lambda[0], 1) << ", " << fix(lambda[1], 1) << ", v_0 = ("
+                << fix(v[0][0], 1) << ", " << fix(v[0][1], 1) << ") "
                 << verdict(lambda[0] == 4 && lambda[1] == 1 && std::abs(v[0][1]) == 1) << std::endl;
       // log of a known diagonal matrix, and of a rotated one: R diag(1, 2) R^T
       const Sym    known = to_sym(conformation::log(to_tensor(rotated(std::exp(1.0), std::exp(2.0), 0.4))));
@@ -81,7 +80,11 @@ namespace
       std::cout << "log(exp(Psi)) = Psi for Psi = [[0.8, -0.3], [-0.3, -1.1]] " << verdict(err2, 1e-14) << " ("
                 << sci(err2) << ")" << std::endl;
       std::cout << "log([[1, 2], [2, 1]]) (indefinite) throws naming 'not positive definite': "
-                << verdict(throws_with([] { conformation::log(to_tensor({1, 2, 1})); }, "not positive definite"))
+                << verdict(throws_with(
+                     [] {
+                       conformation::log(to_tensor({1, 2, 1}));
+                     },
+                     "not positive definite"))
                 << std::endl;
       std::cout << "min_eigenvalue([[1, 2], [2, 1]]) = " << fix(conformation::min_eigenvalue(to_tensor({1, 2, 1})), 6)
                 << " " << verdict(std::abs(conformation::min_eigenvalue(to_tensor({1, 2, 1})) + 1) < 1e-15)
@@ -96,20 +99,21 @@ namespace
   {
     std::cout << "* Log-conformation rate Omega Psi - Psi Omega + 2B against d/dt log A along dA/dt = L A + A L^T"
               << std::endl;
-    const Matrix2 L = matrix(0.3, 1.1, -0.4, -0.3);
+    const Matrix2                                  L     = matrix(0.3, 1.1, -0.4, -0.3);
     const std::vector<std::pair<std::string, Sym>> cases = {{"[[2.5, 0.7], [0.7, 1.3]]", {2.5, 0.7, 1.3}},
                                                             {"eigenvalues 50, 0.05 at 2 rad", rotated(50, 0.05, 2.0)},
-                                                            {"eigenvalues 1 + 1e-7, 1 at 0.5 rad", rotated(1 + 1e-7, 1, 0.5)},
+                                                            {"eigenvalues 1 + 1e-7, 1 at 0.5 rad",
+                                                             rotated(1 + 1e-7, 1, 0.5)},
                                                             {"identity", {1, 0, 1}}};
     for (const auto &[name, a] : cases)
       {
-        const SymmetricMatrix2 A    = to_tensor(a);
-        const Sym              E    = upper_convected(L, a);
-        const double           step = 1e-5 * std::min(1.0, conformation::min_eigenvalue(A));
-        const Sym              plus = to_sym(conformation::log(A + step * to_tensor(E)));
+        const SymmetricMatrix2 A     = to_tensor(a);
+        const Sym              E     = upper_convected(L, a);
+        const double           step  = 1e-5 * std::min(1.0, conformation::min_eigenvalue(A));
+        const Sym              plus  = to_sym(conformation::log(A + step * to_tensor(E)));
         const Sym              minus = to_sym(conformation::log(A - step * to_tensor(E)));
         const Sym              fd    = {(plus.xx - minus.xx) / (2 * step), (plus.xy - minus.xy) / (2 * step),
-                                (plus.yy - minus.yy) / (2 * step)};
+                                        (plus.yy - minus.yy) / (2 * step)};
         const Sym              rate  = to_sym(conformation::log_conformation_rate(conformation::log(A), L));
         const double           err   = max_abs_difference(rate, fd) / max_abs(fd);
         std::cout << "A = " << name << ": rate = " << print(rate, 5) << ", relative deviation from the "
@@ -158,12 +162,12 @@ namespace
   test_relaxation()
   {
     std::cout << "* Relaxation step (grad u = 0, Wi = 1) against RK4 (20000 sub-steps) of dA/dt = -f_R(A)" << std::endl;
-    const double                 Wi     = 1.0;
-    std::vector<ModelCase>       models = viscoelastic_models;
+    const double           Wi     = 1.0;
+    std::vector<ModelCase> models = viscoelastic_models;
     models.push_back({Type::linear_ptt, 0, 1e-6, 0});
     models.push_back({Type::exponential_ptt, 0, 1e-6, 0});
-    const std::vector<std::pair<std::string, Sym>> starts = {{"stretched A = [[6, 2], [2, 1.5]]", {6, 2, 1.5}},
-                                                             {"compressed A = [[0.5, 0.1], [0.1, 0.3]]", {0.5, 0.1, 0.3}}};
+    const std::vector<std::pair<std::string, Sym>> starts = {
+      {"stretched A = [[6, 2], [2, 1.5]]", {6, 2, 1.5}}, {"compressed A = [[0.5, 0.1], [0.1, 0.3]]", {0.5, 0.1, 0.3}}};
     for (const auto &[start, a0] : starts)
       {
         std::cout << start << ":" << std::endl;
@@ -171,7 +175,7 @@ namespace
           {
             const ConstitutiveModel model = make(m);
             // exact schemes: any step; backward Euler: local error O(dt^2), checked in the asymptotic range
-            const bool exact = !(m.type == Type::fene_p || m.type == Type::fene_cr);
+            const bool   exact  = !(m.type == Type::fene_p || m.type == Type::fene_cr);
             const double dts[2] = {exact ? 1.0 : 0.01, exact ? 0.1 : 0.005};
             double       err[2];
             for (unsigned int i = 0; i < 2; ++i)
@@ -181,10 +185,10 @@ namespace
                 const Sym reference = relax_reference(m, a0, Wi, dts[i], 20000);
                 err[i] = max_abs_difference(to_sym(conformation::exp(Psi)), reference) / max_abs(reference);
               }
-            std::cout << "  " << describe(m) << (exact ? " (exact)" : " (backward Euler)") << ": relative error dt = "
-                      << fix(dts[0], 3)
-                      << " " << sci(err[0]) << " " << verdict(err[0], exact ? 1e-12 : 1e-3) << ", dt = "
-                      << fix(dts[1], 3) << " " << sci(err[1]) << " " << verdict(err[1], exact ? 1e-12 : 3e-4);
+            std::cout << "  " << describe(m) << (exact ? " (exact)" : " (backward Euler)")
+                      << ": relative error dt = " << fix(dts[0], 3) << " " << sci(err[0]) << " "
+                      << verdict(err[0], exact ? 1e-12 : 1e-3) << ", dt = " << fix(dts[1], 3) << " " << sci(err[1])
+                      << " " << verdict(err[1], exact ? 1e-12 : 3e-4);
             if (!exact)
               std::cout << ", ratio " << fix(err[0] / err[1], 1) << " (local error O(dt^2)) "
                         << verdict(err[0] / err[1] > 3.5 && err[0] / err[1] < 4.5);
@@ -208,8 +212,8 @@ namespace
       double      dt;
     };
     const std::vector<Step> steps = {
-      {"relaxation from eigenvalues 1e4, 1e-3, dt = 10 Wi", to_sym(conformation::log(to_tensor(rotated(1e4, 1e-3, 0.6)))),
-       Matrix2(), 10.0},
+      {"relaxation from eigenvalues 1e4, 1e-3, dt = 10 Wi",
+       to_sym(conformation::log(to_tensor(rotated(1e4, 1e-3, 0.6)))), Matrix2(), 10.0},
       {"extension grad u = diag(5, -5) from rest, dt = Wi", {0, 0, 0}, matrix(5, 0, 0, -5), 1.0},
       {"shear grad u = [[0, 30], [0, 0]] from eigenvalues 40, 0.1, dt = 0.2 Wi",
        to_sym(conformation::log(to_tensor(rotated(40, 0.1, 0.3)))), matrix(0, 30, 0, 0), 0.2}};
@@ -221,11 +225,11 @@ namespace
             const ConstitutiveModel model = make(m);
             SymmetricMatrix2        Psi   = to_tensor(s.Psi);
             conformation::advance_log_conformation(Psi, s.grad_u, model, 1.0, s.dt);
-            const SymmetricMatrix2 A      = conformation::exp(Psi);
-            const double           T      = dealii::trace(A);
-            const bool             finite = std::isfinite(Psi[0][0]) && std::isfinite(Psi[0][1]) && std::isfinite(Psi[1][1]);
-            const bool             spd    = finite && conformation::min_eigenvalue(A) > 0;
-            const bool bounded = (m.type == Type::fene_p || m.type == Type::fene_cr) ? T < m.L2 : true;
+            const SymmetricMatrix2 A = conformation::exp(Psi);
+            const double           T = dealii::trace(A);
+            const bool finite        = std::isfinite(Psi[0][0]) && std::isfinite(Psi[0][1]) && std::isfinite(Psi[1][1]);
+            const bool spd           = finite && conformation::min_eigenvalue(A) > 0;
+            const bool bounded       = (m.type == Type::fene_p || m.type == Type::fene_cr) ? T < m.L2 : true;
             std::cout << " " << ConstitutiveModel::name(m.type) << " tr A = " << sci(T, 4) << " "
                       << verdict(spd && bounded) << ";";
           }
@@ -240,8 +244,8 @@ namespace
     const double plain_min = conformation::min_eigenvalue(A);
     const double log_min   = conformation::min_eigenvalue(conformation::exp(Psi));
     std::cout << fix(plain_min, 6) << " (positive definiteness lost " << verdict(plain_min < 0)
-              << "); log-conformation: " << fix(log_min, 6) << " (1 + e^-0.2 (e^-2 - 1) = "
-              << fix(1 + std::exp(-0.2) * (std::exp(-2.0) - 1), 6) << ") "
+              << "); log-conformation: " << fix(log_min, 6)
+              << " (1 + e^-0.2 (e^-2 - 1) = " << fix(1 + std::exp(-0.2) * (std::exp(-2.0) - 1), 6) << ") "
               << verdict(std::abs(log_min - (1 + std::exp(-0.2) * (std::exp(-2.0) - 1))), 1e-14) << std::endl;
   }
 
@@ -283,9 +287,8 @@ namespace
         {
           const double     dt  = (i == 0 ? 1e-3 : 5e-4);
           SymmetricMatrix2 Psi = conformation::log(model.rest_state());
-          iterate_to_steady(Psi, [&](SymmetricMatrix2 &P) {
-            conformation::advance_log_conformation(P, L, model, Wi, dt);
-          });
+          iterate_to_steady(Psi,
+                            [&](SymmetricMatrix2 &P) { conformation::advance_log_conformation(P, L, model, Wi, dt); });
           const Sym a = to_sym(conformation::exp(Psi));
           err_log[i]  = max_abs_difference(a, exact) / max_abs(exact);
           std::cout << "log-conformation, dt = " << sci(dt, 0) << ": A = " << print(a) << ", relative deviation "
@@ -305,7 +308,7 @@ namespace
                  "Wi (L A + A L^T) = f_R(A) of Table I, and the log-conformation steady state against it"
               << std::endl;
     const double  Wi = 1.0, g = 2.0;
-    const Matrix2 L  = matrix(0, g, 0, 0);
+    const Matrix2 L = matrix(0, g, 0, 0);
     for (const ModelCase &m : viscoelastic_models)
       {
         const ConstitutiveModel model = make(m);
@@ -315,8 +318,8 @@ namespace
         const Sym    uc       = upper_convected(L, a);
         const double residual = max_abs_difference({Wi * uc.xx, Wi * uc.xy, Wi * uc.yy}, table_relaxation(m, a));
         const Sym    tau      = table_strain(m, a);
-        std::cout << describe(m) << ": A = " << print(a) << ", tau_xy = " << fix(tau.xy) << ", N1 = "
-                  << fix(tau.xx - tau.yy) << "; steady residual " << verdict(residual, 1e-10);
+        std::cout << describe(m) << ": A = " << print(a) << ", tau_xy = " << fix(tau.xy)
+                  << ", N1 = " << fix(tau.xx - tau.yy) << "; steady residual " << verdict(residual, 1e-10);
         if (m.type == Type::fene_cr)
           std::cout << "; no shear thinning, tau_xy = Wi g " << verdict(std::abs(tau.xy - Wi * g), 1e-10);
         double err[2];

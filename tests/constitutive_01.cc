@@ -18,8 +18,8 @@ namespace
         const ConstitutiveModel model = make(m);
         const Sym               fs    = to_sym(model.strain_function(to_tensor(a)));
         const Sym               fr    = to_sym(model.relaxation_function(to_tensor(a)));
-        const double            err   = std::max(max_abs_difference(fs, table_strain(m, a)),
-                                      max_abs_difference(fr, table_relaxation(m, a)));
+        const double            err =
+          std::max(max_abs_difference(fs, table_strain(m, a)), max_abs_difference(fr, table_relaxation(m, a)));
         std::cout << describe(m) << ": f_S = " << print(fs) << ", f_R = " << print(fr) << "; against Table I "
                   << verdict(err, 1e-13) << " (max deviation " << sci(err) << ")" << std::endl;
       }
@@ -42,7 +42,8 @@ namespace
                                     max_abs_difference(to_sym(model.relaxation_function(to_tensor(a))), oldroyd_fr));
         std::cout << describe(m) << ": max |f - f_Oldroyd-B| = " << sci(err) << " " << verdict(err, 1e-6);
         if (small < 1)
-          std::cout << ", deviation / " << (m.type == Type::giesekus ? "alpha" : "L^-2") << " = " << fix(err / small, 4);
+          std::cout << ", deviation / " << (m.type == Type::giesekus ? "alpha" : "L^-2") << " = "
+                    << fix(err / small, 4);
         std::cout << std::endl;
       }
   }
@@ -79,10 +80,10 @@ namespace
     for (const auto &[what, m, needle] : bad)
       std::cout << what << " throws naming '" << needle << "': " << verdict(throws_with([&] { make(m); }, needle))
                 << std::endl;
-    const std::vector<std::pair<std::string, ModelCase>> good = {{"giesekus, alpha = 0.5", {Type::giesekus, 0, 0, 0.5}},
-                                                                 {"linear ptt, epsilon = 0", {Type::linear_ptt, 0, 0, 0}},
-                                                                 {"oldroyd b, L^2 = epsilon = alpha = 0",
-                                                                  {Type::oldroyd_b, 0, 0, 0}}};
+    const std::vector<std::pair<std::string, ModelCase>> good = {
+      {"giesekus, alpha = 0.5", {Type::giesekus, 0, 0, 0.5}},
+      {"linear ptt, epsilon = 0", {Type::linear_ptt, 0, 0, 0}},
+      {"oldroyd b, L^2 = epsilon = alpha = 0", {Type::oldroyd_b, 0, 0, 0}}};
     for (const auto &[what, m] : good)
       std::cout << what << " accepted: " << verdict(!throws_with([&] { make(m); }, "")) << std::endl;
     std::cout << "oldroyd b update with Wi = 0 throws naming 'Wi > 0': "
@@ -101,8 +102,11 @@ namespace
                    ""))
               << std::endl;
     std::cout << "fene-p (L^2 = 20) at tr A = 20 throws naming 'tr A': "
-              << verdict(throws_with([] { make({Type::fene_p, 20, 0, 0}).strain_function(to_tensor({10, 0, 10})); },
-                                     "tr A"))
+              << verdict(throws_with(
+                   [] {
+                     make({Type::fene_p, 20, 0, 0}).strain_function(to_tensor({10, 0, 10}));
+                   },
+                   "tr A"))
               << std::endl;
   }
 
@@ -128,9 +132,9 @@ namespace
         conformation::advance_log_conformation(Psi2, rotation, model, 1.0, 0.1);
         SymmetricMatrix2 A3 = A_eq;
         conformation::advance_conformation(A3, rotation, model, 1.0, 0.1);
-        const double drift = std::max({max_abs_difference(to_sym(Psi1), to_sym(Psi0)),
-                                       max_abs_difference(to_sym(Psi2), to_sym(Psi0)),
-                                       max_abs_difference(to_sym(A3), to_sym(A_eq))});
+        const double drift =
+          std::max({max_abs_difference(to_sym(Psi1), to_sym(Psi0)), max_abs_difference(to_sym(Psi2), to_sym(Psi0)),
+                    max_abs_difference(to_sym(A3), to_sym(A_eq))});
         std::cout << describe(m) << ": A_eq = " << print(to_sym(A_eq)) << ", |f_R(A_eq)| = " << sci(fr) << " (Table I "
                   << sci(fr_t) << ") " << verdict(std::max(fr, fr_t), 1e-14) << ", max change of Psi and A "
                   << sci(drift) << " " << verdict(drift, 1e-14) << std::endl;

@@ -233,14 +233,15 @@ namespace
     return false;
   }
 
-  const std::vector<ModelCase> table_models = {{Type::newtonian, 0, 0, 0},        {Type::oldroyd_b, 0, 0, 0},
-                                               {Type::fene_p, 20, 0, 0},          {Type::fene_cr, 20, 0, 0},
-                                               {Type::linear_ptt, 0, 0.25, 0},    {Type::exponential_ptt, 0, 0.25, 0},
+  const std::vector<ModelCase> table_models = {{Type::newtonian, 0, 0, 0},     {Type::oldroyd_b, 0, 0, 0},
+                                               {Type::fene_p, 20, 0, 0},       {Type::fene_cr, 20, 0, 0},
+                                               {Type::linear_ptt, 0, 0.25, 0}, {Type::exponential_ptt, 0, 0.25, 0},
                                                {Type::giesekus, 0, 0, 0.2}};
 
-  const std::vector<ModelCase> viscoelastic_models = {{Type::oldroyd_b, 0, 0, 0},       {Type::fene_p, 50, 0, 0},
-                                                      {Type::fene_cr, 50, 0, 0},        {Type::linear_ptt, 0, 0.25, 0},
-                                                      {Type::exponential_ptt, 0, 0.25, 0}, {Type::giesekus, 0, 0, 0.2}};
+  const std::vector<ModelCase> viscoelastic_models = {
+    {Type::oldroyd_b, 0, 0, 0},          {Type::fene_p, 50, 0, 0},
+    {Type::fene_cr, 50, 0, 0},           {Type::linear_ptt, 0, 0.25, 0},
+    {Type::exponential_ptt, 0, 0.25, 0}, {Type::giesekus, 0, 0, 0.2}};
 } // namespace
 
 #endif

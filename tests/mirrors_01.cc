@@ -35,10 +35,10 @@ namespace
   /** The unit square with the given patch types (counter-clockwise from (0,0)) and tangential speeds. */
   struct Case
   {
-    std::string            name;
-    std::vector<PatchType> types;
-    std::vector<int>       partners;
-    std::vector<double>    speeds;
+    std::string               name;
+    std::vector<PatchType>    types;
+    std::vector<int>          partners;
+    std::vector<double>       speeds;
     std::vector<unsigned int> picked; // lattice indices i + 10 j of hand-picked particles
 
     std::vector<Point2>
@@ -120,7 +120,7 @@ namespace
               const Point2 xm(2 * nodes[k][0] - x[s][0], 2 * nodes[k][1] - x[s][1]);
               e.push_back({s, CandidateKind::corner_mirror, xm, u_test, force * (xm - x[s])});
             }
-    const bool px = c.types[1] == PatchType::periodic, py = c.types[0] == PatchType::periodic;
+    const bool         px = c.types[1] == PatchType::periodic, py = c.types[0] == PatchType::periodic;
     const unsigned int n_base = e.size();
     for (unsigned int q = 0; q < n_base; ++q)
       for (int sx = (px ? -1 : 0); sx <= (px ? 1 : 0); ++sx)
@@ -183,7 +183,8 @@ namespace
         }
     CandidateSet candidates;
     candidates.reset(x, ids, x.size());
-    mirrors::add_mirrors(g, support, 0.0, [](const Point2 &) { return force; }, candidates);
+    mirrors::add_mirrors(
+      g, support, 0.0, [](const Point2 &) { return force; }, candidates);
     const Point2 lo(g.lower()[0] - support, g.lower()[1] - support);
     const Point2 hi(g.upper()[0] + support, g.upper()[1] + support);
     mirrors::add_periodic_images(g, lo, hi, candidates);
@@ -220,8 +221,8 @@ namespace
     // the fields of the real candidates: identity maps, no offsets, normals zero, source itself
     unsigned int bad_real = 0;
     for (unsigned int q = 0; q < candidates.n_real; ++q)
-      if (candidates.source[q] != q || candidates.kind[q] != CandidateKind::real ||
-          (actual[q].u - u_test).norm() > 0 || candidates.pressure_offset[q] != 0)
+      if (candidates.source[q] != q || candidates.kind[q] != CandidateKind::real || (actual[q].u - u_test).norm() > 0 ||
+          candidates.pressure_offset[q] != 0)
         ++bad_real;
     // the normals of mirrors: unit, pointing from the mirror towards its source (towards the fluid)
     unsigned int bad_normal = 0;
@@ -262,9 +263,9 @@ namespace
               bool ok = false;
               for (const auto &e : expected)
                 ok = ok || close(a, e);
-              std::cout << "  " << kind_name(a.kind) << " at " << fmt(a.x) << " u " << fmt(a.u) << " dp "
-                        << std::fixed << std::setprecision(6) << a.dp << std::defaultfloat << " "
-                        << (ok ? "rule ok" : "rule FAILED") << std::endl;
+              std::cout << "  " << kind_name(a.kind) << " at " << fmt(a.x) << " u " << fmt(a.u) << " dp " << std::fixed
+                        << std::setprecision(6) << a.dp << std::defaultfloat << " " << (ok ? "rule ok" : "rule FAILED")
+                        << std::endl;
             }
       }
   }
@@ -286,10 +287,6 @@ main()
        {0, 0, 0, 0},
        {0, 0, -1, 0},
        {0, 22, 23, 99}});
-  run({"doubly periodic box",
-       {periodic, periodic, periodic, periodic},
-       {3, 4, 1, 2},
-       {0, 0, 0, 0},
-       {0, 9, 44, 53}});
+  run({"doubly periodic box", {periodic, periodic, periodic, periodic}, {3, 4, 1, 2}, {0, 0, 0, 0}, {0, 9, 44, 53}});
   return 0;
 }

@@ -10,11 +10,11 @@
 
 #include <veisph/boundary/candidates.h>
 #include <veisph/boundary/geometry.h>
-#include <veisph/sph/kernel.h>
 #include <veisph/boundary/mirrors.h>
-#include <veisph/sph/neighbour_list.h>
-#include <veisph/particles/particle_system.h>
 #include <veisph/core/run_failure.h>
+#include <veisph/particles/particle_system.h>
+#include <veisph/sph/kernel.h>
+#include <veisph/sph/neighbour_list.h>
 
 #include <algorithm>
 #include <cmath>
@@ -76,10 +76,10 @@ namespace
   std::vector<Pair>
   brute_force(const Case &c, const Point2 &xi, const std::vector<unsigned int> &ids, const std::vector<Point2> &xs)
   {
-    const auto         nodes = c.nodes();
-    const unsigned int n     = nodes.size();
-    const bool         px = c.types[1] == PatchType::periodic, py = c.types[0] == PatchType::periodic;
-    std::vector<Pair>  result;
+    const auto          nodes = c.nodes();
+    const unsigned int  n     = nodes.size();
+    const bool          px = c.types[1] == PatchType::periodic, py = c.types[0] == PatchType::periodic;
+    std::vector<Pair>   result;
     std::vector<Point2> base;
     for (unsigned int q = 0; q < xs.size(); ++q)
       {
@@ -149,8 +149,9 @@ namespace
       {
         std::vector<Point2> x(real.position.begin(), real.position.begin() + real.n_local);
         for (unsigned int i = 0; i < real.n_local; ++i)
-          x[i] += c.perturbation * dx *
-                  Vector2({uniform_from(2 * std::uint64_t(real.id[i])), uniform_from(2 * std::uint64_t(real.id[i]) + 1)});
+          x[i] +=
+            c.perturbation * dx *
+            Vector2({uniform_from(2 * std::uint64_t(real.id[i])), uniform_from(2 * std::uint64_t(real.id[i]) + 1)});
         particles.scatter(x, real.properties);
         particles.sort();
         particles.gather(real);
@@ -159,7 +160,12 @@ namespace
     // the library's neighbour lists, built as in Simulation::advance()
     CandidateSet candidates;
     candidates.reset(real.position, real.id, real.n_local);
-    mirrors::add_mirrors(geometry, support, 0.0, [](const Point2 &) { return Vector2({0.0, -1.0}); }, candidates);
+    mirrors::add_mirrors(
+      geometry, support, 0.0,
+      [](const Point2 &) {
+        return Vector2({0.0, -1.0});
+      },
+      candidates);
     Point2 lo, hi;
     if (candidates.owned_bounding_box(support, lo, hi))
       mirrors::add_periodic_images(geometry, lo, hi, candidates);
@@ -170,7 +176,7 @@ namespace
     std::vector<double> mine;
     for (unsigned int i = 0; i < real.n_local; ++i)
       mine.insert(mine.end(), {double(real.id[i]), real.position[i][0], real.position[i][1]});
-    const auto          all = dealii::Utilities::MPI::all_gather(comm, mine);
+    const auto                all = dealii::Utilities::MPI::all_gather(comm, mine);
     std::vector<unsigned int> all_ids;
     std::vector<Point2>       all_x;
     for (const auto &v : all)
@@ -195,8 +201,9 @@ namespace
             const unsigned int j  = nl.neighbour[k];
             const unsigned int id = real.id[candidates.source[j]];
             library.emplace_back(id, nl.offset(i, k)[0], nl.offset(i, k)[1]);
-            for (const std::int64_t v : {static_cast<std::int64_t>(id), static_cast<std::int64_t>(std::llround(nl.offset(i, k)[0] * 1e6)),
-                                          static_cast<std::int64_t>(std::llround(nl.offset(i, k)[1] * 1e6))})
+            for (const std::int64_t v :
+                 {static_cast<std::int64_t>(id), static_cast<std::int64_t>(std::llround(nl.offset(i, k)[0] * 1e6)),
+                  static_cast<std::int64_t>(std::llround(nl.offset(i, k)[1] * 1e6))})
               hash = (hash ^ std::uint64_t(v)) * 1099511628211ull;
             sum_W += dx * dx * nl.kernel_value(i, k);
           }
@@ -227,16 +234,17 @@ namespace
     max_n                            = max(max_n, comm);
     sum_W                            = sum(sum_W, comm);
     // the hash is summed modulo 2^64 over the particles: exchange as two 32-bit halves
-    const unsigned long long hash_lo = sum(static_cast<unsigned long long>(order_hash & 0xffffffffull), comm);
-    const unsigned long long hash_hi = sum(static_cast<unsigned long long>(order_hash >> 32), comm);
+    const unsigned long long hash_lo    = sum(static_cast<unsigned long long>(order_hash & 0xffffffffull), comm);
+    const unsigned long long hash_hi    = sum(static_cast<unsigned long long>(order_hash >> 32), comm);
     const std::uint64_t      total_hash = hash_lo + (hash_hi << 32);
 
     if (rank == 0)
       {
         std::cout << "* " << c.name << std::endl
-                  << "particles " << n_part << " (global " << particles.n_global_particles() << "), pairs "
-                  << n_pairs << ", neighbours per particle min " << min_n << " max " << max_n << std::endl
-                  << "mismatching particles " << mismatching << ", duplicate or owned ghosts " << wrong_ghosts << std::endl
+                  << "particles " << n_part << " (global " << particles.n_global_particles() << "), pairs " << n_pairs
+                  << ", neighbours per particle min " << min_n << " max " << max_n << std::endl
+                  << "mismatching particles " << mismatching << ", duplicate or owned ghosts " << wrong_ghosts
+                  << std::endl
                   << "sum of V W over pairs " << std::fixed << std::setprecision(4) << sum_W << std::defaultfloat
                   << ", order hash " << (total_hash % 1000000007ull) << std::endl;
       }
@@ -272,7 +280,8 @@ namespace
     const MPI_Comm     comm = MPI_COMM_WORLD;
     const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
     std::vector<std::function<double(const Point2 &, const double)>> speeds(4, constant_speed(0));
-    const Case     c{"channel", {PatchType::wall, PatchType::periodic, PatchType::wall, PatchType::periodic}, {0, 4, 0, 2}, 0.0};
+    const Case                                                       c{
+      "channel", {PatchType::wall, PatchType::periodic, PatchType::wall, PatchType::periodic}, {0, 4, 0, 2}, 0.0};
     const Geometry geometry(c.nodes(), c.types, c.partners, speeds, {}, "test");
     PropertyLayout layout;
     layout.add("velocity", 2, true, [](const Point2 &x, double *p) {
@@ -326,8 +335,9 @@ namespace
                 << "sort failed: " << (failed ? "yes" : "no") << ", lost " << lost << ", particles after the sort "
                 << after_sort << " of " << before.size() << ", changed rank " << (arrived > 0 ? "some" : "none")
                 << std::endl
-                << "after the restore: " << after.size() << " particles, ids, positions and properties as before: "
-                << (after == before ? "yes" : "no") << std::endl;
+                << "after the restore: " << after.size()
+                << " particles, ids, positions and properties as before: " << (after == before ? "yes" : "no")
+                << std::endl;
   }
 } // namespace
 
@@ -337,13 +347,19 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const PatchType wall = PatchType::wall, periodic = PatchType::periodic;
+  const PatchType                          wall = PatchType::wall, periodic = PatchType::periodic;
   try
     {
       run({"doubly periodic box, lattice", {periodic, periodic, periodic, periodic}, {3, 4, 1, 2}, 0.0});
-      run({"doubly periodic box, perturbed lattice (0.2 dx)", {periodic, periodic, periodic, periodic}, {3, 4, 1, 2}, 0.2});
+      run({"doubly periodic box, perturbed lattice (0.2 dx)",
+           {periodic, periodic, periodic, periodic},
+           {3, 4, 1, 2},
+           0.2});
       run({"channel y = 0, 1 periodic in x, lattice", {wall, periodic, wall, periodic}, {0, 4, 0, 2}, 0.0});
-      run({"channel y = 0, 1 periodic in x, perturbed lattice (0.2 dx)", {wall, periodic, wall, periodic}, {0, 4, 0, 2}, 0.2});
+      run({"channel y = 0, 1 periodic in x, perturbed lattice (0.2 dx)",
+           {wall, periodic, wall, periodic},
+           {0, 4, 0, 2},
+           0.2});
       run({"closed box of four walls, perturbed lattice (0.2 dx)", {wall, wall, wall, wall}, {0, 0, 0, 0}, 0.2});
       test_restore();
     }

@@ -5,8 +5,8 @@
 
 #include <veisph/boundary/candidates.h>
 #include <veisph/boundary/geometry.h>
-#include <veisph/sph/kernel.h>
 #include <veisph/boundary/mirrors.h>
+#include <veisph/sph/kernel.h>
 #include <veisph/sph/neighbour_list.h>
 #include <veisph/sph/operators.h>
 
@@ -67,9 +67,8 @@ namespace
   periodic_box()
   {
     return Geometry({Point2(0, 0), Point2(1, 0), Point2(1, 1), Point2(0, 1)},
-                    {PatchType::periodic, PatchType::periodic, PatchType::periodic, PatchType::periodic},
-                    {3, 4, 1, 2}, {constant_speed(0), constant_speed(0), constant_speed(0), constant_speed(0)}, {},
-                    "test");
+                    {PatchType::periodic, PatchType::periodic, PatchType::periodic, PatchType::periodic}, {3, 4, 1, 2},
+                    {constant_speed(0), constant_speed(0), constant_speed(0), constant_speed(0)}, {}, "test");
   }
 
   struct Cloud
@@ -110,20 +109,21 @@ namespace
   /** Candidates, neighbour lists and corrections for a cloud; mirrors and images if a geometry is given. */
   struct Discretisation
   {
-    Discretisation(const Cloud &cloud, const Geometry *geometry, const Kernel::Type type,
-                   const LaplacianType laplacian, const Vector2 &force = Vector2(), const double h_over_dx = 1.3)
+    Discretisation(const Cloud &cloud, const Geometry *geometry, const Kernel::Type type, const LaplacianType laplacian,
+                   const Vector2 &force = Vector2(), const double h_over_dx = 1.3)
       : kernel(type, h_over_dx * cloud.dx)
       , h(h_over_dx * cloud.dx)
     {
-      const double support = kernel.support_radius();
-      std::vector<Point2> x = cloud.x;
+      const double        support = kernel.support_radius();
+      std::vector<Point2> x       = cloud.x;
       if (geometry != nullptr)
         for (auto &p : x)
           geometry->wrap(p);
       candidates.reset(x, cloud.id, x.size());
       if (geometry != nullptr)
         {
-          mirrors::add_mirrors(*geometry, support, 0.0, [force](const Point2 &) { return force; }, candidates);
+          mirrors::add_mirrors(
+            *geometry, support, 0.0, [force](const Point2 &) { return force; }, candidates);
           Point2 lo = x[0], hi = x[0];
           for (const auto &p : x)
             for (unsigned int d = 0; d < dim; ++d)
@@ -170,11 +170,11 @@ namespace
       return p[0] >= m && p[0] <= 1 - m && p[1] >= m && p[1] <= 1 - m;
     }
 
-    Kernel         kernel;
-    double         h;
-    CandidateSet   candidates;
-    NeighbourList  neighbours;
-    unsigned int   n_fallback = 0;
+    Kernel        kernel;
+    double        h;
+    CandidateSet  candidates;
+    NeighbourList neighbours;
+    unsigned int  n_fallback = 0;
   };
 
   // linear test fields and their exact derivatives
@@ -215,7 +215,7 @@ namespace
    */
   struct LinearErrors
   {
-    double grad = 0, div = 0, grad_u = 0;
+    double       grad = 0, div = 0, grad_u = 0;
     unsigned int n = 0;
   };
 
@@ -287,8 +287,8 @@ namespace
 
         // shape on a fine sample of [0, 1.5 support]: W >= 0, W non-increasing, dW/dr <= 0, both zero
         // at and beyond the support, dW/dr the derivative of W (central differences)
-        const unsigned int n_sample = 30000;
-        const double       W0       = kernel.value(0);
+        const unsigned int n_sample           = 30000;
+        const double       W0                 = kernel.value(0);
         double             max_positive_slope = 0, max_beyond = 0, max_fd = 0, max_increase = 0, min_value = 0;
         double             max_combined = 0;
         for (unsigned int s = 0; s <= n_sample; ++s)
@@ -297,7 +297,7 @@ namespace
             const double W = kernel.value(r), dW = kernel.derivative(r);
             double       W2, dW2;
             kernel.value_and_derivative(r, W2, dW2);
-            max_combined = std::max({max_combined, std::abs(W2 - W) / W0, std::abs(dW2 - dW) * h / W0});
+            max_combined       = std::max({max_combined, std::abs(W2 - W) / W0, std::abs(dW2 - dW) * h / W0});
             min_value          = std::min(min_value, W);
             max_positive_slope = std::max(max_positive_slope, dW);
             if (r >= support)
@@ -312,8 +312,8 @@ namespace
               }
           }
         // normalisation: int_0^support 2 pi r W(r) dr by composite Simpson (breakpoints on the grid)
-        const unsigned int n_int = 6000;
-        const double       dr    = support / n_int;
+        const unsigned int n_int    = 6000;
+        const double       dr       = support / n_int;
         double             integral = 0;
         for (unsigned int s = 0; s <= n_int; ++s)
           {
@@ -326,21 +326,21 @@ namespace
         std::cout << name << ": support/h = " << std::fixed << std::setprecision(1) << support / h
                   << ", integral of W = " << std::setprecision(6) << integral << std::defaultfloat << std::endl;
         std::cout << name << ": W >= 0 " << verdict(-min_value, 1e-14 * W0) << ", W non-increasing "
-                  << verdict(max_increase, 1e-12 * W0) << ", dW/dr <= 0 "
-                  << verdict(max_positive_slope, 1e-12 * W0 / h) << ", W = dW/dr = 0 beyond support "
-                  << verdict(max_beyond, 1e-12 * W0) << ", dW/dr matches finite differences "
-                  << verdict(max_fd, 1e-6) << ", value_and_derivative matches value and derivative "
-                  << verdict(max_combined, 1e-13) << std::endl;
+                  << verdict(max_increase, 1e-12 * W0) << ", dW/dr <= 0 " << verdict(max_positive_slope, 1e-12 * W0 / h)
+                  << ", W = dW/dr = 0 beyond support " << verdict(max_beyond, 1e-12 * W0)
+                  << ", dW/dr matches finite differences " << verdict(max_fd, 1e-6)
+                  << ", value_and_derivative matches value and derivative " << verdict(max_combined, 1e-13)
+                  << std::endl;
 
         // partition of unity sum_j V W_ij + V W(0) at interior particles of a lattice, h = 1.3 dx (and,
         // for the Wendland kernel, whose support 2h holds few neighbours, also h = 2 dx)
-        const std::vector<double> ratios =
-          type == Kernel::Type::quintic ? std::vector<double>{1.3} : std::vector<double>{1.3, 2.0};
+        const std::vector<double> ratios = type == Kernel::Type::quintic ? std::vector<double>{1.3} :
+                                                                           std::vector<double>{1.3, 2.0};
         for (const double ratio : ratios)
           {
             const Cloud          cloud = lattice(40);
             const Discretisation d(cloud, nullptr, type, LaplacianType::consistent, Vector2(), ratio);
-            const double         V = cloud.dx * cloud.dx;
+            const double         V       = cloud.dx * cloud.dx;
             double               max_dev = 0, mean = 0;
             unsigned int         n = 0;
             for (unsigned int i = 0; i < d.neighbours.n_particles(); ++i)
@@ -355,10 +355,10 @@ namespace
                 }
             mean /= n;
             const double tolerance = type == Kernel::Type::quintic ? 1e-4 : (ratio < 1.5 ? 2e-2 : 2e-3);
-            std::cout << name << ", h = " << std::fixed << std::setprecision(1) << ratio << " dx: lattice sum V W + V W(0) at "
-                      << n << " interior particles = " << std::setprecision(6) << mean << std::defaultfloat
-                      << ", max |sum - 1| = " << sci(max_dev) << " < " << sci(tolerance, 0) << " "
-                      << verdict(max_dev, tolerance) << std::endl;
+            std::cout << name << ", h = " << std::fixed << std::setprecision(1) << ratio
+                      << " dx: lattice sum V W + V W(0) at " << n << " interior particles = " << std::setprecision(6)
+                      << mean << std::defaultfloat << ", max |sum - 1| = " << sci(max_dev) << " < " << sci(tolerance, 0)
+                      << " " << verdict(max_dev, tolerance) << std::endl;
           }
       }
   }
@@ -374,8 +374,7 @@ namespace
       const Cloud          cloud = lattice(20);
       const Discretisation d(cloud, nullptr, Kernel::Type::quintic, LaplacianType::consistent);
       print_linear("lattice, interior", linear_errors(d, [&](unsigned int i) { return d.interior(i); }));
-      print_linear("lattice, all particles without mirrors",
-                   linear_errors(d, [](unsigned int) { return true; }));
+      print_linear("lattice, all particles without mirrors", linear_errors(d, [](unsigned int) { return true; }));
     }
     {
       const Geometry       g     = channel(0.5, 0);
@@ -417,9 +416,8 @@ namespace
           e_lap = std::max(e_lap, lap_u[i].norm());
         }
       std::cout << "channel, fields through the mirror maps (all particles): Couette velocity gradient "
-                << verdict(e_gu, 1e-10) << ", divergence " << verdict(e_div, 1e-10)
-                << ", consistent Laplacian " << verdict(e_lap, 1e-9) << "; hydrostatic pressure gradient "
-                << verdict(e_gp, 1e-10) << std::endl;
+                << verdict(e_gu, 1e-10) << ", divergence " << verdict(e_div, 1e-10) << ", consistent Laplacian "
+                << verdict(e_lap, 1e-9) << "; hydrostatic pressure gradient " << verdict(e_gp, 1e-10) << std::endl;
     }
     {
       const Cloud          cloud = lattice(20, 0.2);
@@ -445,34 +443,35 @@ namespace
     const auto exact = [](const Point2 &) { return lap_phi_quadratic; };
     for (const double perturbation : {0.0, 0.2})
       {
-        const std::string    what = perturbation > 0 ? "perturbed lattice" : "lattice";
+        const std::string    what  = perturbation > 0 ? "perturbed lattice" : "lattice";
         const Cloud          cloud = lattice(20, perturbation);
         const Discretisation d(cloud, nullptr, Kernel::Type::quintic, LaplacianType::consistent);
         unsigned int         n = 0;
-        const double e = laplacian_error(d, phi_quadratic, exact, [&](unsigned int i) { return d.interior(i, cloud.dx); },
-                                         &n);
+        const double         e = laplacian_error(
+                  d, phi_quadratic, exact, [&](unsigned int i) { return d.interior(i, cloud.dx); }, &n);
         std::cout << what << ", interior (" << n << " particles): quadratic " << verdict(e, 1e-10)
                   << ", fallbacks to Morris " << d.n_fallback << std::endl;
 
         const Geometry       g = channel(0.5, 0);
         const Discretisation dc(cloud, &g, Kernel::Type::quintic, LaplacianType::consistent);
-        const double ec = laplacian_error(dc, phi_quadratic, exact, [](unsigned int) { return true; }, &n);
+        const double         ec = laplacian_error(
+                  dc, phi_quadratic, exact, [](unsigned int) { return true; }, &n);
         std::cout << "channel " << what << " with mirrors, all (" << n << " particles): quadratic "
                   << verdict(ec, 1e-10) << ", fallbacks to Morris " << dc.n_fallback << std::endl;
       }
 
     // convergence on sin(2 pi x) sin(2 pi y) in the doubly periodic unit box
-    const Geometry g = periodic_box();
+    const Geometry g   = periodic_box();
     const auto     phi = [](const Point2 &p) { return std::sin(2 * pi * p[0]) * std::sin(2 * pi * p[1]); };
-    const auto     lap = [](const Point2 &p) { return -8 * pi * pi * std::sin(2 * pi * p[0]) * std::sin(2 * pi * p[1]); };
-    double         previous = 0;
+    const auto lap = [](const Point2 &p) { return -8 * pi * pi * std::sin(2 * pi * p[0]) * std::sin(2 * pi * p[1]); };
+    double     previous = 0;
     for (const unsigned int n : {20u, 40u, 80u})
       {
         const Cloud          cloud = lattice(n);
         const Discretisation d(cloud, &g, Kernel::Type::quintic, LaplacianType::consistent);
         const double         e = laplacian_error(d, phi, lap, [](unsigned int) { return true; });
-        std::cout << "periodic sin sin, dx = 1/" << n << ": max error " << sci(e) << " (relative to 8 pi^2: "
-                  << sci(e / (8 * pi * pi)) << ")";
+        std::cout << "periodic sin sin, dx = 1/" << n << ": max error " << sci(e)
+                  << " (relative to 8 pi^2: " << sci(e / (8 * pi * pi)) << ")";
         if (previous > 0)
           std::cout << ", observed order " << std::fixed << std::setprecision(1) << std::log2(previous / e)
                     << std::defaultfloat;
@@ -504,9 +503,9 @@ namespace
               hi = std::max(hi, lap[i]);
               ++m;
             }
-        std::cout << "x^2 + y^2, dx = 1/" << n << ", " << m << " interior particles: relative bias (lap - 4)/4 = "
-                  << sci(0.5 * (lo + hi) / 4 - 1) << ", spread over particles " << verdict((hi - lo) / 4, 1e-8)
-                  << std::endl;
+        std::cout << "x^2 + y^2, dx = 1/" << n << ", " << m
+                  << " interior particles: relative bias (lap - 4)/4 = " << sci(0.5 * (lo + hi) / 4 - 1)
+                  << ", spread over particles " << verdict((hi - lo) / 4, 1e-8) << std::endl;
       }
 
     // On a perturbed lattice the consistent Laplacian stays exact, while Morris' form is not even exact for
@@ -519,11 +518,13 @@ namespace
           const Discretisation d(cloud, nullptr, Kernel::Type::quintic, type);
           const auto           use = [&](unsigned int i) { return d.interior(i, cloud.dx); };
           unsigned int         m   = 0;
-          const double eq = laplacian_error(d, phi, [](const Point2 &) { return 4.0; }, use, &m);
-          const double el = laplacian_error(d, [](const Point2 &p) { return p[0]; }, [](const Point2 &) { return 0.0; }, use);
+          const double         eq  = laplacian_error(
+                     d, phi, [](const Point2 &) { return 4.0; }, use, &m);
+          const double el = laplacian_error(
+            d, [](const Point2 &p) { return p[0]; }, [](const Point2 &) { return 0.0; }, use);
           std::cout << (type == LaplacianType::morris ? "morris    " : "consistent") << " dx = 1/" << n << " (" << m
-                    << " particles): x^2 + y^2 max |lap - 4|/4 = " << sci(eq / 4, 1) << ", phi = x max |lap| = "
-                    << sci(el, 1);
+                    << " particles): x^2 + y^2 max |lap - 4|/4 = " << sci(eq / 4, 1)
+                    << ", phi = x max |lap| = " << sci(el, 1);
           if (type == LaplacianType::consistent)
             std::cout << " " << verdict(std::max(eq, el), 1e-9);
           std::cout << std::endl;
@@ -565,17 +566,18 @@ namespace
           double lap_scale = 0, lap_diff = 0, grad_scale = 0, grad_diff = 0;
           for (unsigned int i = 0; i < d.neighbours.n_particles(); ++i)
             {
-              lap_scale  = std::max(lap_scale, lap_stored[i].norm());
-              lap_diff   = std::max({lap_diff, (lap_fused[i] - lap_stored[i]).norm(), (lap_only[i] - lap_stored[i]).norm()});
+              lap_scale = std::max(lap_scale, lap_stored[i].norm());
+              lap_diff =
+                std::max({lap_diff, (lap_fused[i] - lap_stored[i]).norm(), (lap_only[i] - lap_stored[i]).norm()});
               grad_scale = std::max(grad_scale, grad_stored[i].norm());
               grad_diff  = std::max(grad_diff, (grad_fused[i] - grad_stored[i]).norm());
             }
-          std::cout << (type == LaplacianType::morris ? "morris" : gradient_weight ? "consistent, weights -V W'/r" :
-                                                                                     "consistent, weights W")
+          std::cout << (type == LaplacianType::morris ? "morris" :
+                        gradient_weight               ? "consistent, weights -V W'/r" :
+                                                        "consistent, weights W")
                     << ", perturbed channel lattice with mirrors (" << d.neighbours.n_particles()
                     << " particles): Laplacian (with and without the gradient) " << verdict(lap_diff / lap_scale, 1e-12)
-                    << ", velocity gradient "
-                    << verdict(grad_diff / grad_scale, 1e-12) << std::endl;
+                    << ", velocity gradient " << verdict(grad_diff / grad_scale, 1e-12) << std::endl;
         }
 
     // particles on one line: every least-squares matrix is singular, so every particle falls back to

@@ -42,8 +42,8 @@ namespace
     std::vector<veisph::Vector2> u;
     simulation.get_state(ids, x, u);
     // collect on rank 0 of comm
-    const auto all_ids = Utilities::MPI::gather(comm, ids, 0);
-    const auto all_u   = Utilities::MPI::gather(comm, u, 0);
+    const auto                              all_ids = Utilities::MPI::gather(comm, ids, 0);
+    const auto                              all_u   = Utilities::MPI::gather(comm, u, 0);
     std::map<unsigned int, veisph::Vector2> result;
     for (unsigned int r = 0; r < all_ids.size(); ++r)
       for (unsigned int k = 0; k < all_ids[r].size(); ++k)
@@ -73,7 +73,7 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const unsigned int               rank = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
   // silence the runs' own screen output on every rank
-  std::streambuf *cout_buffer = std::cout.rdbuf();
+  std::streambuf    *cout_buffer = std::cout.rdbuf();
   std::ostringstream sink;
 
   const std::string taylor_green = R"(
@@ -91,19 +91,19 @@ subsection Geometry
   set Periodic partners = 3, 4, 1, 2
 end
 )";
-  const std::string cases[4][2] = {
-    {"taylor green", std::string(common) + taylor_green},
-    {"taylor green, single-precision PPE operator", std::string(common) + taylor_green + R"(
+  const std::string cases[4][2]  = {{"taylor green", std::string(common) + taylor_green},
+                                    {"taylor green, single-precision PPE operator",
+                                     std::string(common) + taylor_green + R"(
 subsection Pressure solver
   set Operator precision = single
 end
 )"},
-    {"taylor green, Euler steps", std::string(common) + taylor_green + R"(
+                                    {"taylor green, Euler steps", std::string(common) + taylor_green + R"(
 subsection Time
   set Scheme = euler
 end
 )"},
-    {"poiseuille", std::string(common) + R"(
+                                    {"poiseuille", std::string(common) + R"(
 subsection Discretisation
   set Particle spacing = 0.05
 end
@@ -128,7 +128,7 @@ end
       if (rank == 0)
         {
           double       max_diff = 0, max_u = 0;
-          unsigned int missing  = 0;
+          unsigned int missing = 0;
           for (const auto &entry : serial)
             {
               const auto it = parallel.find(entry.first);

@@ -70,7 +70,8 @@ namespace veisph
     velocity_offset.push_back(map * velocity_offset[parent] + offset);
     pressure_offset.push_back(pressure_offset[parent] + dp);
     normal.push_back(k == CandidateKind::periodic_image ? normal[parent] : n);
-    shift.push_back(k == CandidateKind::periodic_image ? Vector2(shift[parent] + (x - position[parent])) : shift[parent]);
+    shift.push_back(k == CandidateKind::periodic_image ? Vector2(shift[parent] + (x - position[parent])) :
+                                                         shift[parent]);
     // key = global id (32 bits) | mirror code (16 bits) | image code (4 bits):
     // mirrors are made from real particles, images from reals or mirrors.
     if (k == CandidateKind::periodic_image)
@@ -126,10 +127,10 @@ namespace veisph
                 const Vector2 &n = normal[c];
                 const Vector2  t({-n[1], n[0]});
                 Matrix2        Q; // columns n and t
-                Q[0][0] = n[0];
-                Q[1][0] = n[1];
-                Q[0][1] = t[0];
-                Q[1][1] = t[1];
+                Q[0][0]   = n[0];
+                Q[1][0]   = n[1];
+                Q[0][1]   = t[0];
+                Q[1][1]   = t[1];
                 Matrix2 T = transpose(Q) * tau * Q;
                 T[0][0]   = -T[0][0];
                 T[0][1]   = -T[0][1];

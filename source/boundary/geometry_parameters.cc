@@ -55,7 +55,8 @@ namespace veisph
     prm.enter_subsection("Geometry");
     {
       prm.declare_entry("Nodes", "0,0 ; 1,0 ; 1,1 ; 0,1",
-                        Patterns::List(Patterns::List(Patterns::Double(), 2, 2, ","), 0, Patterns::List::max_int_value, ";"),
+                        Patterns::List(Patterns::List(Patterns::Double(), 2, 2, ","), 0, Patterns::List::max_int_value,
+                                       ";"),
                         "Boundary polygon nodes 'x,y ; x,y ; ...', counter-clockwise; patch k runs from node k to "
                         "node k+1 (the last patch closes the polygon).");
       prm.declare_entry("Patch types", "wall, periodic, wall, periodic",
@@ -63,13 +64,15 @@ namespace veisph
                         "Type of each patch: wall (mirror particles, no slip with the patch velocity), periodic "
                         "(with its partner), or open (reserved for free surfaces and inflow/outflow; not implemented "
                         "yet and rejected).");
-      prm.declare_entry("Periodic partners", "0, 4, 0, 2", Patterns::List(Patterns::Integer(0)),
-                        "For each patch, the number (1-based) of its periodic partner patch; 0 for non-periodic patches.");
+      prm.declare_entry(
+        "Periodic partners", "0, 4, 0, 2", Patterns::List(Patterns::Integer(0)),
+        "For each patch, the number (1-based) of its periodic partner patch; 0 for non-periodic patches.");
       prm.declare_entry("Patch velocities", "0; 0; 0; 0", Patterns::Anything(),
                         "Tangential wall speed of each patch along its direction (from its start node to its end "
                         "node), as expressions of x, y, t separated by ';'.");
-      prm.declare_entry("Circles", "", Patterns::List(Patterns::List(Patterns::Double(), 4, 4, ","), 0,
-                                                       Patterns::List::max_int_value, ";"),
+      prm.declare_entry("Circles", "",
+                        Patterns::List(Patterns::List(Patterns::Double(), 4, 4, ","), 0, Patterns::List::max_int_value,
+                                       ";"),
                         "Circles 'cx, cy, radius, omega ; ...': radius > 0 an obstacle, < 0 an outer boundary; omega > "
                         "0 rotates counter-clockwise (the reference code uses the opposite sign).");
     }

@@ -15,12 +15,12 @@ namespace veisph
     add_mirrors(const Geometry &geometry, const double support, const double time, const ForceFunction &force,
                 CandidateSet &candidates)
     {
-      const unsigned int  n_real   = candidates.n_real;
-      const auto &        patches  = geometry.get_patches();
-      const unsigned int  n_patch  = patches.size();
-      const Matrix2       minus_id = -identity_matrix();
-      const Matrix2       id       = identity_matrix();
-      constexpr double    tiny     = 1e-12;
+      const unsigned int n_real   = candidates.n_real;
+      const auto        &patches  = geometry.get_patches();
+      const unsigned int n_patch  = patches.size();
+      const Matrix2      minus_id = -identity_matrix();
+      const Matrix2      id       = identity_matrix();
+      constexpr double   tiny     = 1e-12;
 
       // walls
       for (unsigned int k = 0; k < n_patch; ++k)
@@ -41,10 +41,10 @@ namespace veisph
               const Point2 xm = x - 2 * d * n;
               if (geometry.inside_polygon(xm))
                 continue; // concave corner: the reflection lies in the fluid
-              const Point2  foot = x - d * n;
-              const double  Uw   = patch.tangential_velocity(foot, time);
-              candidates.add_derived(c, xm, CandidateKind::wall_mirror, minus_id, 2 * Uw * t,
-                                     force(foot) * (xm - x), n, 1 + k);
+              const Point2 foot = x - d * n;
+              const double Uw   = patch.tangential_velocity(foot, time);
+              candidates.add_derived(c, xm, CandidateKind::wall_mirror, minus_id, 2 * Uw * t, force(foot) * (xm - x), n,
+                                     1 + k);
             }
         }
 
@@ -66,8 +66,8 @@ namespace veisph
               const Point2 xm(2 * node[0] - x[0], 2 * node[1] - x[1]);
               Vector2      n = x - xm;
               n /= n.norm();
-              candidates.add_derived(c, xm, CandidateKind::corner_mirror, id, Vector2(),
-                                     force(node) * (xm - x), n, 1001 + k);
+              candidates.add_derived(c, xm, CandidateKind::corner_mirror, id, Vector2(), force(node) * (xm - x), n,
+                                     1001 + k);
             }
         }
 
@@ -90,8 +90,8 @@ namespace veisph
               const Point2  foot   = circle.centre + R * radial;
               const Vector2 uw({-circle.omega * R * radial[1], circle.omega * R * radial[0]});
               const Vector2 n = circle.radius > 0 ? radial : -radial;
-              candidates.add_derived(c, xm, CandidateKind::circle_mirror, minus_id, 2 * uw,
-                                     force(foot) * (xm - x), n, 2001 + k);
+              candidates.add_derived(c, xm, CandidateKind::circle_mirror, minus_id, 2 * uw, force(foot) * (xm - x), n,
+                                     2001 + k);
             }
         }
     }

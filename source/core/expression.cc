@@ -44,8 +44,8 @@ namespace veisph
     catch (const std::exception &e)
       {
         input_error(source, subsection, entry,
-                    "the expression <" + expressions + ">" + which + " does not parse as a function of x, y, t: " +
-                      std::string(e.what()).substr(0, 300));
+                    "the expression <" + expressions + ">" + which +
+                      " does not parse as a function of x, y, t: " + std::string(e.what()).substr(0, 300));
       }
   }
 } // namespace veisph

@@ -64,8 +64,8 @@ namespace veisph
           complex       rm   = (-a - root) / (2.0 * Wi);
           if (std::abs(rp - rm) < 1e-12 * std::abs(rp))
             rp *= 1 + 1e-9; // repeated root: the limit is approached continuously
-          const double  g0 = -k2 / Re;
-          G[n - 1]         = (((g0 - rm) * std::exp(rp * t) - (g0 - rp) * std::exp(rm * t)) / (rp - rm)).real();
+          const double g0 = -k2 / Re;
+          G[n - 1]        = (((g0 - rm) * std::exp(rp * t) - (g0 - rp) * std::exp(rm * t)) / (rp - rm)).real();
         }
     }
 

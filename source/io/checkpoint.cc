@@ -99,17 +99,20 @@ namespace veisph
     {
       std::istringstream in(text);
       std::string        line;
-      const auto         fail = [&](const std::string &what) {
-        throw std::runtime_error("Cannot resume: the checkpoint state " + origin + " is damaged or from another "
-                                 "version (" + what + ")");
+
+      const auto fail = [&](const std::string &what) {
+        throw std::runtime_error("Cannot resume: the checkpoint state " + origin +
+                                 " is damaged or from another version (" + what + ")");
       };
+
       if (!std::getline(in, line) || line != format_tag)
         fail("first line is not '" + std::string(format_tag) + "'");
       std::map<std::string, std::string> value;
       State                              s;
+
       const auto read_list = [&](const std::string &key, const auto &add) {
-        std::string  word;
-        std::size_t  n = 0;
+        std::string word;
+        std::size_t n = 0;
         if (!(in >> word >> n) || word != key)
           fail("expected '" + key + "'");
         std::getline(in, line);
@@ -123,10 +126,20 @@ namespace veisph
             add(line.substr(0, space), line.substr(space + 1));
           }
       };
-      const char *keys[] = {"n_ranks",          "step",          "time",         "last_dt",
-                            "output_counter",   "last_output_step", "next_output_time", "max_linf_error",
-                            "n_structure_rebuilds", "wall_seconds", "statistics_bytes", "errors_bytes",
-                            "n_particles",      "particle_spacing"};
+      const char *keys[] = {"n_ranks",
+                            "step",
+                            "time",
+                            "last_dt",
+                            "output_counter",
+                            "last_output_step",
+                            "next_output_time",
+                            "max_linf_error",
+                            "n_structure_rebuilds",
+                            "wall_seconds",
+                            "statistics_bytes",
+                            "errors_bytes",
+                            "n_particles",
+                            "particle_spacing"};
       for (const char *key : keys)
         {
           std::string word, v;
@@ -136,6 +149,7 @@ namespace veisph
         }
       const auto d = [&](const char *k) { return std::strtod(value[k].c_str(), nullptr); };
       const auto u = [&](const char *k) { return static_cast<unsigned int>(std::stoul(value[k])); };
+
       s.n_ranks              = u("n_ranks");
       s.step                 = u("step");
       s.time                 = d("time");
@@ -178,14 +192,16 @@ namespace veisph
     {
       std::error_code ec;
       if (!std::filesystem::exists(path, ec))
-        throw std::runtime_error("Cannot resume: <" + path + "> does not exist (--resume / subsection Checkpoint, "
+        throw std::runtime_error("Cannot resume: <" + path +
+                                 "> does not exist (--resume / subsection Checkpoint, "
                                  "entry 'Resume from': give a checkpoint directory OUTPUT/checkpoints/step-NNNNNNNNN "
                                  "or an output directory)");
       if (std::filesystem::exists(std::filesystem::path(path) / "state.txt"))
         return path;
       const auto found = list(path);
       if (found.empty())
-        throw std::runtime_error("Cannot resume: <" + path + "> is neither a checkpoint directory (no state.txt) nor "
+        throw std::runtime_error("Cannot resume: <" + path +
+                                 "> is neither a checkpoint directory (no state.txt) nor "
                                  "an output directory with a complete checkpoint under checkpoints/");
       return found.back().second.string();
     }

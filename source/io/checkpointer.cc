@@ -47,12 +47,11 @@ namespace veisph
 
 
   void
-  Checkpointer::write(Run &run, const double wall_seconds, const double clock_seconds,
-                      const ConditionalOStream &pcout)
+  Checkpointer::write(Run &run, const double wall_seconds, const double clock_seconds, const ConditionalOStream &pcout)
   {
-    const RunState &   s          = run.state;
-    const std::string  final_name = checkpoint::directory_name(directory, s.step);
-    const std::string  tmp        = final_name + ".tmp";
+    const RunState   &s          = run.state;
+    const std::string final_name = checkpoint::directory_name(directory, s.step);
+    const std::string tmp        = final_name + ".tmp";
     if (rank == 0)
       {
         std::filesystem::remove_all(tmp);
@@ -98,8 +97,7 @@ namespace veisph
 
 
   void
-  Checkpointer::resume(const std::string &path, const std::string &source, Run &run,
-                       const ConditionalOStream &pcout)
+  Checkpointer::resume(const std::string &path, const std::string &source, Run &run, const ConditionalOStream &pcout)
   {
     // rank 0 finds and reads the checkpoint and prepares the tables; every
     // rank receives the verdict, so an error is raised on all ranks alike
@@ -121,8 +119,8 @@ namespace veisph
       }
     error = Utilities::MPI::broadcast(communicator, error, 0);
     AssertThrow(error.empty(), ExcMessage(error));
-    chosen = Utilities::MPI::broadcast(communicator, chosen, 0);
-    text   = Utilities::MPI::broadcast(communicator, text, 0);
+    chosen                        = Utilities::MPI::broadcast(communicator, chosen, 0);
+    text                          = Utilities::MPI::broadcast(communicator, text, 0);
     const checkpoint::State state = checkpoint::State::from_text(text, chosen + "/state.txt");
 
     const auto fields   = run.layout.signature();
@@ -167,8 +165,8 @@ namespace veisph
     error = Utilities::MPI::broadcast(communicator, error, 0);
     AssertThrow(error.empty(), ExcMessage(error));
     s.resumed = true;
-    pcout << "  resumed from " << (test_mode ? std::filesystem::path(chosen).filename().string() : chosen)
-          << ": step " << s.step << ", t = " << s.time << std::endl;
+    pcout << "  resumed from " << (test_mode ? std::filesystem::path(chosen).filename().string() : chosen) << ": step "
+          << s.step << ", t = " << s.time << std::endl;
   }
 
 
@@ -182,8 +180,8 @@ namespace veisph
     // resuming into another output directory the rows are copied over
     try
       {
-        const std::filesystem::path source_dir = std::filesystem::path(chosen).parent_path().parent_path();
-        const auto continue_table = [&](const std::string &name, const std::uintmax_t bytes) {
+        const std::filesystem::path source_dir     = std::filesystem::path(chosen).parent_path().parent_path();
+        const auto                  continue_table = [&](const std::string &name, const std::uintmax_t bytes) {
           const std::filesystem::path target = std::filesystem::path(directory) / name;
           const std::filesystem::path source = source_dir / name;
           std::error_code             ec;
@@ -200,7 +198,7 @@ namespace veisph
               std::string   rows(bytes, '\0');
               if (!in.read(rows.data(), bytes))
                 throw std::runtime_error("cannot read the first " + std::to_string(bytes) + " bytes of " +
-                                         source.string());
+                                                          source.string());
               write_atomically(target.string(), rows);
             }
         };

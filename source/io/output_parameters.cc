@@ -13,8 +13,7 @@ namespace veisph
   using dealii::ParameterHandler;
   namespace Patterns = dealii::Patterns;
 
-  const Selection<ParticleFormat>    particle_format_names{{"vtu", ParticleFormat::vtu},
-                                                         {"hdf5", ParticleFormat::hdf5}};
+  const Selection<ParticleFormat> particle_format_names{{"vtu", ParticleFormat::vtu}, {"hdf5", ParticleFormat::hdf5}};
   const Selection<ReferenceSolution> reference_solution_names{{"none", ReferenceSolution::none},
                                                               {"taylor green", ReferenceSolution::taylor_green},
                                                               {"poiseuille", ReferenceSolution::poiseuille},
@@ -38,8 +37,7 @@ namespace veisph
                         "(open that in ParaView); tensor fields are written as scalar components "
                         "(conformation_xx, _xy, _yx, _yy).");
       prm.declare_entry("Progress interval", "100", Patterns::Integer(1), "Steps between progress lines.");
-      prm.declare_entry("Reference solution", "none",
-                        Patterns::Selection(reference_solution_names.pattern()),
+      prm.declare_entry("Reference solution", "none", Patterns::Selection(reference_solution_names.pattern()),
                         "Analytic solution to compare with at every output time (errors.csv): 'taylor green' (unit "
                         "periodic box), 'poiseuille' (Newtonian start-up between the bottom and top walls, driven "
                         "by the x body force), 'plane couette' (start-up between the moving bottom and top walls), "

@@ -40,7 +40,7 @@ namespace veisph
   std::vector<std::pair<std::string, std::uint64_t>>
   field_hashes(const RealParticles &real, const PropertyLayout &layout, const MPI_Comm comm)
   {
-    const unsigned int np = layout.n_properties;
+    const unsigned int                                                         np = layout.n_properties;
     std::vector<std::pair<std::string, std::pair<unsigned int, unsigned int>>> fields; // name, (offset, components)
     for (const auto &f : layout.fields)
       fields.push_back({f.name, {f.offset, f.n_components}});

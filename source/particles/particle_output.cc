@@ -19,7 +19,7 @@ namespace veisph
   std::string
   ParticleSystem::write_output(const std::string &directory, const unsigned int counter) const
   {
-    std::vector<std::string>                                       names;
+    std::vector<std::string>                                              names;
     std::vector<DataComponentInterpretation::DataComponentInterpretation> interpretation;
     for (const auto &field : impl->layout.fields)
       for (unsigned int c = 0; c < field.n_components; ++c)
@@ -89,9 +89,9 @@ namespace veisph
             }
           else
             {
-              names.push_back(field.n_components == 1 ? field.name :
+              names.push_back(field.n_components == 1         ? field.name :
                               field.n_components == dim * dim ? field.name + tensor_suffix[c] :
-                                                               field.name + "_" + std::to_string(c));
+                                                                field.name + "_" + std::to_string(c));
               interpretation.push_back(DataComponentInterpretation::component_is_scalar);
             }
     }
@@ -115,7 +115,7 @@ namespace veisph
     const unsigned int rank = Utilities::MPI::this_mpi_process(impl->communicator);
     const bool         have = impl->handler->n_locally_owned_particles() > 0;
     MPI_Comm           writers;
-    int ierr = MPI_Comm_split(impl->communicator, have ? 0 : MPI_UNDEFINED, rank, &writers);
+    int                ierr = MPI_Comm_split(impl->communicator, have ? 0 : MPI_UNDEFINED, rank, &writers);
     AssertThrowMPI(ierr);
     const std::string name = "solution-" + Utilities::int_to_string(counter, 5) + ".h5";
     const std::string path = directory + "/" + name;

@@ -87,19 +87,17 @@ namespace veisph
     std::vector<unsigned int> by_id(n_snap);
     for (unsigned int k = 0; k < n_snap; ++k)
       by_id[k] = k;
-    std::sort(by_id.begin(), by_id.end(), [&](const unsigned int a, const unsigned int b) {
-      return snapshot.id[a] < snapshot.id[b];
-    });
+    std::sort(by_id.begin(), by_id.end(),
+              [&](const unsigned int a, const unsigned int b) { return snapshot.id[a] < snapshot.id[b]; });
     const auto find = [&](const unsigned int id) {
-      const auto it = std::lower_bound(by_id.begin(), by_id.end(), id, [&](const unsigned int k, const unsigned int v) {
-        return snapshot.id[k] < v;
-      });
+      const auto it = std::lower_bound(by_id.begin(), by_id.end(), id,
+                                       [&](const unsigned int k, const unsigned int v) { return snapshot.id[k] < v; });
       return it != by_id.end() && snapshot.id[*it] == id ? *it : numbers::invalid_unsigned_int;
     };
 
     // the particles this rank holds: back to their snapshot positions, or
     // waiting for them from the rank they came from
-    std::vector<char>                            placed(n_snap, 0);
+    std::vector<char>                             placed(n_snap, 0);
     std::vector<Particles::ParticleIterator<dim>> arrived;
     for (auto particle = impl->handler->begin(); particle != impl->handler->end(); ++particle)
       {
@@ -142,13 +140,12 @@ namespace veisph
         for (const auto &from_rank : all)
           for (std::size_t q = 0; q + 2 < from_rank.size(); q += 3)
             moved.emplace_back(static_cast<unsigned int>(from_rank[q]), Point2(from_rank[q + 1], from_rank[q + 2]));
-        std::sort(moved.begin(), moved.end(),
-                  [](const auto &a, const auto &b) { return a.first < b.first; });
+        std::sort(moved.begin(), moved.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
         for (auto &particle : arrived)
           {
             const unsigned int id = particle->get_id();
-            const auto it = std::lower_bound(moved.begin(), moved.end(), id,
-                                             [](const auto &entry, const unsigned int v) { return entry.first < v; });
+            const auto         it = std::lower_bound(moved.begin(), moved.end(), id,
+                                                     [](const auto &entry, const unsigned int v) { return entry.first < v; });
             if (it != moved.end() && it->first == id)
               particle->set_location(it->second);
             else
@@ -168,7 +165,7 @@ namespace veisph
         for (unsigned int q = 0; q < impl->lost_id.size(); ++q)
           {
             const unsigned int k    = find(impl->lost_id[q]);
-            const auto &       cell = cells[snapshot.cell[k]];
+            const auto        &cell = cells[snapshot.cell[k]];
             const Point2       ref  = impl->mapping.transform_real_to_unit_cell(cell, snapshot.position[k]);
             impl->handler->insert_particle(
               snapshot.position[k], ref, impl->lost_id[q], cell,

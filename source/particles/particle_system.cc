@@ -42,8 +42,8 @@ namespace veisph
     impl->layout   = layout;
     impl->spacing  = spacing;
 
-    const unsigned int m_min = static_cast<unsigned int>(std::ceil(support / spacing - 1e-9));
-    Point2             lo, hi;
+    const unsigned int        m_min = static_cast<unsigned int>(std::ceil(support / spacing - 1e-9));
+    Point2                    lo, hi;
     std::vector<unsigned int> repetitions(dim);
     for (unsigned int d = 0; d < dim; ++d)
       {
@@ -81,12 +81,12 @@ namespace veisph
                                    ", subsection 'Discretisation', entry 'Cell width factor': the background cell "
                                    "width m*dx must be at least the kernel support, so m >= " +
                                    std::to_string(m_min)));
-            const double w      = m * spacing;
-            impl->cell_width[d] = w;
+            const double w             = m * spacing;
+            impl->cell_width[d]        = w;
             const unsigned int n_inner = static_cast<unsigned int>(std::ceil(extent / w - 1e-9));
-            repetitions[d]            = n_inner + 2;
-            lo[d]                     = geometry.lower()[d] - w;
-            hi[d]                     = lo[d] + repetitions[d] * w;
+            repetitions[d]             = n_inner + 2;
+            lo[d]                      = geometry.lower()[d] - w;
+            hi[d]                      = lo[d] + repetitions[d] * w;
           }
         impl->cells[d] = repetitions[d];
       }
@@ -109,15 +109,14 @@ namespace veisph
   {
     impl->handler = std::make_unique<Particles::ParticleHandler<dim>>();
     impl->handler->initialize(impl->triangulation, impl->mapping, impl->layout.n_properties);
-    impl->handler->signals.particle_lost.connect(
-      [this](const Particles::ParticleIterator<dim> &particle,
-             const typename Triangulation<dim>::active_cell_iterator &) {
-        ++impl->lost;
-        // kept for restore_snapshot(): the handler deletes the particle
-        impl->lost_id.push_back(particle->get_id());
-        const auto props = particle->get_properties();
-        impl->lost_properties.insert(impl->lost_properties.end(), props.begin(), props.end());
-      });
+    impl->handler->signals.particle_lost.connect([this](const Particles::ParticleIterator<dim> &particle,
+                                                        const typename Triangulation<dim>::active_cell_iterator &) {
+      ++impl->lost;
+      // kept for restore_snapshot(): the handler deletes the particle
+      impl->lost_id.push_back(particle->get_id());
+      const auto props = particle->get_properties();
+      impl->lost_properties.insert(impl->lost_properties.end(), props.begin(), props.end());
+    });
   }
 
 
@@ -129,9 +128,9 @@ namespace veisph
   void
   ParticleSystem::create_lattice(const std::function<bool(const Point2 &)> &is_fluid)
   {
-    const Geometry &g   = *impl->geometry;
-    const double    dx  = impl->spacing;
-    const Point2    x0  = g.lower();
+    const Geometry    &g  = *impl->geometry;
+    const double       dx = impl->spacing;
+    const Point2       x0 = g.lower();
     const unsigned int nx = static_cast<unsigned int>(std::ceil((g.upper()[0] - x0[0]) / dx - 1e-9));
     const unsigned int ny = static_cast<unsigned int>(std::ceil((g.upper()[1] - x0[1]) / dx - 1e-9));
     AssertThrow(static_cast<double>(nx) * ny < 4.0e9, ExcMessage("Too many lattice points for 32-bit particle ids."));
@@ -158,7 +157,7 @@ namespace veisph
                   impl->layout.initialise(p, props.data());
                   const Point2 ref = impl->mapping.transform_real_to_unit_cell(cell, p);
                   impl->handler->insert_particle(p, ref, i + static_cast<types::particle_index>(nx) * j, cell,
-                                                ArrayView<const double>(props));
+                                                 ArrayView<const double>(props));
                 }
             }
         }
@@ -243,9 +242,9 @@ namespace veisph
   ParticleSystem::repartition()
   {
     // no cell is refined or coarsened here: every cell persists
-    const auto connection = impl->triangulation.signals.weight.connect(
-      [this](const typename Triangulation<dim>::cell_iterator &cell,
-             const typename Triangulation<dim>::CellStatus) -> unsigned int {
+    const auto connection =
+      impl->triangulation.signals.weight.connect([this](const typename Triangulation<dim>::cell_iterator &cell,
+                                                        const typename Triangulation<dim>::CellStatus) -> unsigned int {
         return impl->partition_weights[cell->id().get_coarse_cell_id()];
       });
     impl->handler->prepare_for_coarsening_and_refinement();
@@ -264,7 +263,7 @@ namespace veisph
   void
   ParticleSystem::gather(RealParticles &particles)
   {
-    auto &             tria    = impl->triangulation;
+    auto              &tria    = impl->triangulation;
     const unsigned int n_props = impl->layout.n_properties;
     const unsigned int n_cells = tria.n_active_cells();
     impl->owned_first.assign(n_cells, 0);
@@ -280,7 +279,7 @@ namespace veisph
       if (Utilities::MPI::this_mpi_process(impl->communicator) == 0)
         offset = 0;
     }
-    particles.n_local          = n_local;
+    particles.n_local = n_local;
     particles.position.resize(n_local);
     particles.id.resize(n_local);
     particles.row.resize(n_local);
@@ -324,7 +323,7 @@ namespace veisph
       tria,
       [&](const typename parallel::distributed::Triangulation<dim>::active_cell_iterator &cell)
         -> std_cxx17::optional<std::vector<double>> {
-        const unsigned int c = cell->active_cell_index();
+        const unsigned int  c = cell->active_cell_index();
         std::vector<double> data;
         data.reserve(impl->owned_count[c] * record);
         for (unsigned int q = impl->owned_first[c]; q < impl->owned_first[c] + impl->owned_count[c]; ++q)
@@ -340,7 +339,7 @@ namespace veisph
         return data;
       },
       [&](const typename parallel::distributed::Triangulation<dim>::active_cell_iterator &cell,
-          const std::vector<double> &                                                       data) {
+          const std::vector<double>                                                      &data) {
         const unsigned int c = cell->active_cell_index();
         const unsigned int n = data.size() / record;
         impl->ghost_first[c] = particles.position.size();
@@ -373,7 +372,7 @@ namespace veisph
                                    values + std::size_t(impl->owned_first[c] + impl->owned_count[c]) * n_components);
       },
       [&](const typename parallel::distributed::Triangulation<dim>::active_cell_iterator &cell,
-          const std::vector<double> &                                                       data) {
+          const std::vector<double>                                                      &data) {
         const unsigned int c = cell->active_cell_index();
         AssertThrow(data.size() == std::size_t(impl->ghost_count[c]) * n_components,
                     ExcMessage("Ghost update does not match the gathered ghost layout."));
@@ -396,8 +395,8 @@ namespace veisph
             impl->geometry->wrap(x);
             particle.set_location(x);
             auto props = particle.get_properties();
-            std::copy(properties.begin() + std::size_t(k) * n_props,
-                      properties.begin() + std::size_t(k + 1) * n_props, props.begin());
+            std::copy(properties.begin() + std::size_t(k) * n_props, properties.begin() + std::size_t(k + 1) * n_props,
+                      props.begin());
             ++k;
           }
     AssertThrow(k == impl->n_local, ExcMessage("scatter() called with a stale particle order."));

@@ -30,21 +30,21 @@ namespace veisph
       , triangulation(comm)
     {}
 
-    MPI_Comm                                  communicator;
-    parallel::distributed::Triangulation<dim> triangulation;
-    MappingCartesian<dim>                     mapping;
+    MPI_Comm                                         communicator;
+    parallel::distributed::Triangulation<dim>        triangulation;
+    MappingCartesian<dim>                            mapping;
     std::unique_ptr<Particles::ParticleHandler<dim>> handler;
-    const Geometry *                          geometry = nullptr;
-    PropertyLayout                            layout;
-    double                                    spacing = 0;
-    Point2                                    mesh_lower;
-    std::array<unsigned int, 2>               cells{{0, 0}};
-    std::array<double, 2>                     cell_width{{0, 0}};
-    unsigned int                              lost = 0;
+    const Geometry                                  *geometry = nullptr;
+    PropertyLayout                                   layout;
+    double                                           spacing = 0;
+    Point2                                           mesh_lower;
+    std::array<unsigned int, 2>                      cells{{0, 0}};
+    std::array<double, 2>                            cell_width{{0, 0}};
+    unsigned int                                     lost = 0;
     /** Ids and properties of the particles lost since the last take_snapshot(). */
-    std::vector<unsigned int>                 lost_id;
-    std::vector<double>                       lost_properties;
-    unsigned int                              expected_global = 0;
+    std::vector<unsigned int> lost_id;
+    std::vector<double>       lost_properties;
+    unsigned int              expected_global = 0;
 
     /** First local index and count of each owned cell (by active cell index). */
     std::vector<unsigned int> owned_first, owned_count;

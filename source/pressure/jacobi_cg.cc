@@ -51,29 +51,29 @@ namespace veisph
   {
     JacobiCgResult     result;
     const unsigned int n = x.locally_owned_size();
-    Scratch &          w = *scratch;
+    Scratch           &w = *scratch;
     op.inverse_diagonal_in_vector_order(w.inverse_diagonal);
     // the work vectors on b's partition (reallocated only when it changes)
     for (TrilinosWrappers::MPI::Vector *v : {&w.r, &w.p, &w.q})
       if (!v->trilinos_vector().Map().SameAs(b.trilinos_vector().Map()))
         v->reinit(b, true);
     w.z.resize(n);
-    const std::vector<double> &inverse_diagonal = w.inverse_diagonal;
-    std::vector<double> &      z                = w.z;
+    const std::vector<double>     &inverse_diagonal = w.inverse_diagonal;
+    std::vector<double>           &z                = w.z;
     TrilinosWrappers::MPI::Vector &r = w.r, &p = w.p, &q = w.q;
-    double *const                 xv = x.begin();
-    double *const                 rv = r.begin();
-    double *const                 pv = p.begin();
-    double *const                 qv = q.begin();
-    const double *const           bv = b.begin();
-    const double                  per_row = sigma / std::max(1u, n_global_rows);
+    double *const                  xv      = x.begin();
+    double *const                  rv      = r.begin();
+    double *const                  pv      = p.begin();
+    double *const                  qv      = q.begin();
+    const double *const            bv      = b.begin();
+    const double                   per_row = sigma / std::max(1u, n_global_rows);
 
     // r = b - (A x + sigma mean(x) 1), z = D^-1 r
     op.vmult(q, x);
     double x_sum = 0;
     for (unsigned int k = 0; k < n; ++k)
       x_sum += xv[k];
-    const double c0 = per_row * Utilities::MPI::sum(x_sum, communicator);
+    const double          c0 = per_row * Utilities::MPI::sum(x_sum, communicator);
     std::array<double, 2> local{{0, 0}}, global;
     for (unsigned int k = 0; k < n; ++k)
       {

@@ -27,32 +27,32 @@ namespace veisph
 
   struct MatrixFreeLaplacian::Implementation
   {
-    const NeighbourList *            nl         = nullptr;
-    const std::vector<unsigned int> *source     = nullptr;
-    unsigned int                     n_local    = 0;
-    int                              pinned     = -1;
+    const NeighbourList             *nl      = nullptr;
+    const std::vector<unsigned int> *source  = nullptr;
+    unsigned int                     n_local = 0;
+    int                              pinned  = -1;
     /** Local vector index (row - offset) of every owned particle. */
-    std::vector<unsigned int>        local_row;
+    std::vector<unsigned int> local_row;
     /** -sum_k L_k of every owned particle (the pinned one: its diagonal). */
-    std::vector<double>              minus_sum;
+    std::vector<double> minus_sum;
     /** 1 / diagonal of every owned particle. */
-    std::vector<double>              inverse_diagonal;
+    std::vector<double> inverse_diagonal;
     /** Global rows the importer was built for. */
-    std::vector<int>                 column_rows;
+    std::vector<int> column_rows;
     /** First owned row, owned rows and global rows the importer was built for. */
-    std::array<long long, 3>         partition{{-1, -1, -1}};
+    std::array<long long, 3> partition{{-1, -1, -1}};
     /**
      * Values of all candidates: the real particles' (owned, then ghosts)
      * imported by Epetra into the first entries (the Epetra vector is a view
      * of them), mirrors and images copied from their sources after the
      * import, so that the pair loop reads x[neighbour] directly.
      */
-    std::vector<double>              candidate_values;
-    unsigned int                     n_real = 0;
+    std::vector<double> candidate_values;
+    unsigned int        n_real = 0;
     /** Values of all real particles (owned, then ghosts), imported. */
-    std::unique_ptr<Epetra_Map>      column_map;
-    std::unique_ptr<Epetra_Import>   importer;
-    std::unique_ptr<Epetra_Vector>   column;
+    std::unique_ptr<Epetra_Map>    column_map;
+    std::unique_ptr<Epetra_Import> importer;
+    std::unique_ptr<Epetra_Vector> column;
   };
 
 
@@ -152,7 +152,7 @@ namespace veisph
                               const unsigned int offset, const int pinned,
                               const TrilinosWrappers::MPI::Vector &owned_rows, const bool single_precision)
   {
-    Implementation &d   = *impl;
+    Implementation    &d = *impl;
     const unsigned int n = nl.n_particles();
     d.nl                 = &nl;
     d.source             = &candidates.source;
@@ -213,7 +213,7 @@ namespace veisph
 
     // the rows of all real particles, owned first, imported from the owned
     // rows; the importer is kept while these rows and the partition stay
-    const Epetra_BlockMap &row_map = owned_rows.trilinos_vector().Map();
+    const Epetra_BlockMap         &row_map = owned_rows.trilinos_vector().Map();
     const std::array<long long, 3> partition{{offset, n, row_map.NumGlobalElements64()}};
     int same = d.importer != nullptr && partition == d.partition && d.column_rows.size() == rows.size() &&
                std::equal(rows.begin(), rows.end(), d.column_rows.begin());
@@ -230,8 +230,8 @@ namespace veisph
         d.partition = partition;
         d.importer.reset();
         d.column.reset();
-        d.column_map = std::make_unique<Epetra_Map>(-1, static_cast<int>(d.column_rows.size()),
-                                                    d.column_rows.data(), 0, row_map.Comm());
+        d.column_map = std::make_unique<Epetra_Map>(-1, static_cast<int>(d.column_rows.size()), d.column_rows.data(), 0,
+                                                    row_map.Comm());
         d.importer   = std::make_unique<Epetra_Import>(*d.column_map, row_map);
       }
     // the Epetra vector views the first n_real candidate values: renew it when they moved
@@ -247,13 +247,13 @@ namespace veisph
     Implementation &d    = *impl; // the candidate values are scratch
     const int       ierr = d.column->Import(src.trilinos_vector(), *d.importer, Insert);
     AssertThrow(ierr == 0, ExcTrilinosError(ierr));
-    double *const                    values = d.candidate_values.data();
+    double *const values = d.candidate_values.data();
     for (std::size_t c = d.n_real; c < d.candidate_values.size(); ++c)
       values[c] = values[(*d.source)[c]];
-    const double *                   x      = values;
-    double *                         y      = dst.begin();
-    const NeighbourList &            nl     = *d.nl;
-    const unsigned int *             nb     = nl.neighbour.data();
+    const double        *x  = values;
+    double              *y  = dst.begin();
+    const NeighbourList &nl = *d.nl;
+    const unsigned int  *nb = nl.neighbour.data();
     // one dispatch on the weights' storage precision, outside the pair loop
     const auto store = [&](const unsigned int i, const double sum) {
       y[d.local_row[i]] = (static_cast<int>(i) == d.pinned ? 0.0 : sum) + d.minus_sum[i] * x[i];
@@ -270,8 +270,7 @@ namespace veisph
 #endif
       (void)gather_indices_fit;
       interleaved_row_sums(
-        nl.start.data(), d.n_local, [&](const std::size_t k) { return static_cast<double>(w[k]) * x[nb[k]]; },
-        store);
+        nl.start.data(), d.n_local, [&](const std::size_t k) { return static_cast<double>(w[k]) * x[nb[k]]; }, store);
     });
   }
 
@@ -281,8 +280,8 @@ namespace veisph
   MatrixFreeLaplacian::apply_jacobi(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const
   {
     const Implementation &d = *impl;
-    const double *        x = src.begin();
-    double *              y = dst.begin();
+    const double         *x = src.begin();
+    double               *y = dst.begin();
     for (unsigned int i = 0; i < d.n_local; ++i)
       y[d.local_row[i]] = d.inverse_diagonal[i] * x[d.local_row[i]];
   }

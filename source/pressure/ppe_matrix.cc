@@ -28,13 +28,13 @@ namespace veisph
   bool
   PpeMatrix::fill(const Rows &r, std::vector<double> &rhs_values)
   {
-    const NeighbourList &nl      = r.nl;
-    const unsigned int   n_local = nl.n_particles();
-    const unsigned int   n_real  = r.rows.size();
-    const Epetra_CrsMatrix &A = matrix.trilinos_matrix();
-    int *                   ptr;
-    int *                   ind;
-    double *                val;
+    const NeighbourList    &nl      = r.nl;
+    const unsigned int      n_local = nl.n_particles();
+    const unsigned int      n_real  = r.rows.size();
+    const Epetra_CrsMatrix &A       = matrix.trilinos_matrix();
+    int                    *ptr;
+    int                    *ind;
+    double                 *val;
     A.ExtractCrsDataPointers(ptr, ind, val);
     const Epetra_Map &col_map = A.ColMap();
     column_of_real.resize(n_real);
@@ -58,10 +58,10 @@ namespace veisph
             return false;
           }
         position_of_column[column_of_real[i]] = -(own + 2);
-        int        n_used = 1;
-        const bool pinned = r.ids[i] == r.pinned_id;
-        double     rhs_i  = r.rhs[i];
-        double     diag   = 0;
+        int        n_used                     = 1;
+        const bool pinned                     = r.ids[i] == r.pinned_id;
+        double     rhs_i                      = r.rhs[i];
+        double     diag                       = 0;
         for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
           {
             const unsigned int c = nl.neighbour[k];
@@ -164,8 +164,8 @@ namespace veisph
         AssertThrow(ierr == 0, ExcTrilinosError(ierr));
         x = column_vector->Values();
       }
-    double *      y = dst.begin();
-    const int *   c = column;
+    double       *y = dst.begin();
+    const int    *c = column;
     const double *v = value;
     interleaved_row_sums(
       row_pointer, n_rows, [&](const int k) { return v[k] * x[c[k]]; },

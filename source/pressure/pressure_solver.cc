@@ -59,24 +59,24 @@ namespace veisph
     PpeMatrix                matrix;
     MatrixFreeLaplacian      matrix_free_operator;
     /** CG for the matrix-free operator with Jacobi ('Method = cg'). */
-    JacobiCg                 jacobi_cg;
+    JacobiCg jacobi_cg;
     /** The owned rows of the current partition. */
     IndexSet                             owned;
     TrilinosWrappers::MPI::Vector        solution, rhs, residual;
     TrilinosWrappers::PreconditionJacobi jacobi;
     TrilinosWrappers::PreconditionAMG    amg;
     /** Whether the AMG hierarchy must be rebuilt before the next solve. */
-    bool                                 amg_stale = true;
+    bool amg_stale = true;
     /** Iterations of the first solve after the last AMG build. */
-    unsigned int                         amg_fresh_iterations = 0;
+    unsigned int amg_fresh_iterations = 0;
     /** Whether the vectors exist for the current row partition. */
-    bool                                 have_vectors = false;
-    unsigned int                         previous_offset = 0, previous_n_global = 0;
+    bool         have_vectors    = false;
+    unsigned int previous_offset = 0, previous_n_global = 0;
     /** This solve: the constant mode regularised ('mean'), and the rank-one term's sigma. */
-    bool                                 fix_mean = false;
-    double                               sigma    = 0;
+    bool   fix_mean = false;
+    double sigma    = 0;
     /** The right-hand side of every owned row (scratch). */
-    std::vector<double>                  rhs_values;
+    std::vector<double> rhs_values;
   };
 
 
@@ -100,7 +100,7 @@ namespace veisph
                         const std::vector<unsigned int> &ids, const std::vector<double> &b, const bool pin,
                         std::vector<double> &pressure, TimerOutput &timer)
   {
-    Implementation &   d        = *impl;
+    Implementation    &d        = *impl;
     const unsigned int n_local  = nl.n_particles();
     const unsigned int n_global = Utilities::MPI::sum(n_local, d.communicator);
     unsigned int       offset   = std::numeric_limits<unsigned int>::max();
@@ -114,12 +114,13 @@ namespace veisph
     // is pinned to p = 0 ('pin'), or the solution of the regularised system is
     // shifted to p = 0 there ('mean').
     // (AMG always pins: ML's coarse levels need a regular matrix.)
-    d.fix_mean = pin && d.parameters.null_space == NullSpace::mean && d.parameters.preconditioner != Preconditioner::amg;
+    d.fix_mean = pin && d.parameters.null_space == NullSpace::mean &&
+                 d.parameters.preconditioner != Preconditioner::amg;
     unsigned int local_min = std::numeric_limits<unsigned int>::max();
     for (unsigned int i = 0; i < n_local; ++i)
       local_min = std::min(local_min, ids[i]);
-    const unsigned int gauge_id =
-      pin ? Utilities::MPI::min(local_min, d.communicator) : std::numeric_limits<unsigned int>::max();
+    const unsigned int gauge_id  = pin ? Utilities::MPI::min(local_min, d.communicator) :
+                                         std::numeric_limits<unsigned int>::max();
     const unsigned int pinned_id = d.fix_mean ? std::numeric_limits<unsigned int>::max() : gauge_id;
 
     {
@@ -275,7 +276,8 @@ namespace veisph
 
 
   void
-  PressureSolver::Implementation::apply(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const
+  PressureSolver::Implementation::apply(TrilinosWrappers::MPI::Vector       &dst,
+                                        const TrilinosWrappers::MPI::Vector &src) const
   {
     if (parameters.matrix_free)
       matrix_free_operator.vmult(dst, src);
@@ -409,8 +411,8 @@ namespace veisph
     else if (parameters.matrix_free && parameters.method == KrylovMethod::cg)
       {
         // fused vector operations (jacobi_cg.h); the same iteration as SolverCG
-        const JacobiCgResult cg = jacobi_cg.solve(matrix_free_operator, fix_mean ? sigma : 0.0, n_global, solution,
-                                                  rhs, target, control.max_steps(), communicator);
+        const JacobiCgResult cg = jacobi_cg.solve(matrix_free_operator, fix_mean ? sigma : 0.0, n_global, solution, rhs,
+                                                  target, control.max_steps(), communicator);
         if (control.check(cg.iterations, cg.residual) != SolverControl::success)
           throw SolverControl::NoConvergence(cg.iterations, cg.residual);
       }

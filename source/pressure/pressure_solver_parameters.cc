@@ -13,7 +13,7 @@ namespace veisph
   using dealii::ParameterHandler;
   namespace Patterns = dealii::Patterns;
 
-  const Selection<InitialGuess> initial_guess_names{{"previous", InitialGuess::previous},
+  const Selection<InitialGuess>     initial_guess_names{{"previous", InitialGuess::previous},
                                                     {"zero", InitialGuess::zero},
                                                     {"extrapolated", InitialGuess::extrapolated}};
   const Selection<OnNonConvergence> on_non_convergence_names{{"stop", OnNonConvergence::stop},
@@ -21,8 +21,7 @@ namespace veisph
   const Selection<Preconditioner>   preconditioner_names{{"jacobi", Preconditioner::jacobi},
                                                        {"amg", Preconditioner::amg}};
   const Selection<NullSpace>        null_space_names{{"mean", NullSpace::mean}, {"pin", NullSpace::pin}};
-  const Selection<KrylovMethod>     krylov_method_names{{"bicgstab", KrylovMethod::bicgstab},
-                                                    {"cg", KrylovMethod::cg}};
+  const Selection<KrylovMethod>     krylov_method_names{{"bicgstab", KrylovMethod::bicgstab}, {"cg", KrylovMethod::cg}};
 
 
 
@@ -32,11 +31,13 @@ namespace veisph
     prm.enter_subsection("Pressure solver");
     {
       prm.declare_entry("Tolerance", "1e-8", Patterns::Double(0), "Relative residual |Ap-b|/|b| to reach.");
-      prm.declare_entry("Maximum iterations", "1000", Patterns::Integer(1), "Iteration limit of the Krylov solver (BiCGStab or CG) per step.");
-      prm.declare_entry("Initial guess", "previous", Patterns::Selection(initial_guess_names.pattern()),
-                        "Start the Krylov solver from the previous step's pressure, from zero (the reference), or from the "
-                        "linear extrapolation 2 p^n - p^(n-1) of the last two (particles then also store "
-                        "p^(n-1)).");
+      prm.declare_entry("Maximum iterations", "1000", Patterns::Integer(1),
+                        "Iteration limit of the Krylov solver (BiCGStab or CG) per step.");
+      prm.declare_entry(
+        "Initial guess", "previous", Patterns::Selection(initial_guess_names.pattern()),
+        "Start the Krylov solver from the previous step's pressure, from zero (the reference), or from the "
+        "linear extrapolation 2 p^n - p^(n-1) of the last two (particles then also store "
+        "p^(n-1)).");
       prm.declare_entry("On non-convergence", "stop", Patterns::Selection(on_non_convergence_names.pattern()),
                         "What a pressure solve that misses the tolerance does.");
       prm.declare_entry("Preconditioner", "jacobi", Patterns::Selection(preconditioner_names.pattern()),

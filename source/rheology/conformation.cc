@@ -112,7 +112,7 @@ namespace veisph
             // quadratic convergence: the error after a step of 1e-10 is far below round-off
             const double scale     = 1.0 + std::abs(y);
             const bool   converged = std::abs(y_new - y) <= 1e-10 * scale || hi - lo <= 1e-15 * scale;
-            y                    = y_new;
+            y                      = y_new;
             if (converged)
               break;
           }
@@ -184,9 +184,9 @@ namespace veisph
       eigen_decomposition(A, lambda, vectors);
       AssertThrow(lambda[1] > 0,
                   dealii::ExcMessage("conformation::log: the matrix [[" + number_to_string(A[0][0]) + ", " +
-                                     number_to_string(A[0][1]) + "], [" + number_to_string(A[1][0]) + ", " + number_to_string(A[1][1]) +
-                                     "]] is not positive definite (eigenvalues " + number_to_string(lambda[0]) + ", " +
-                                     number_to_string(lambda[1]) + ")."));
+                                     number_to_string(A[0][1]) + "], [" + number_to_string(A[1][0]) + ", " +
+                                     number_to_string(A[1][1]) + "]] is not positive definite (eigenvalues " +
+                                     number_to_string(lambda[0]) + ", " + number_to_string(lambda[1]) + ")."));
       const double f[2] = {std::log(lambda[0]), std::log(lambda[1])};
       return compose(f, vectors);
     }
@@ -230,11 +230,8 @@ namespace veisph
 
 
     void
-    advance_log_conformation(SymmetricMatrix2        &Psi,
-                             const Matrix2           &grad_u,
-                             const ConstitutiveModel &model,
-                             const double             Wi,
-                             const double             dt)
+    advance_log_conformation(SymmetricMatrix2 &Psi, const Matrix2 &grad_u, const ConstitutiveModel &model,
+                             const double Wi, const double dt)
     {
       if (!model.is_viscoelastic())
         return;
@@ -267,10 +264,11 @@ namespace veisph
               const double k           = model.epsilon() * (u[0] + u[1]);
               const double denominator = 1.0 + k * one_minus_E;
               AssertThrow(denominator > 0,
-                          dealii::ExcMessage("Linear PTT relaxation blows up within the step: 1 + epsilon tr(A - I) = " +
-                                             number_to_string(1.0 + k) +
-                                             " < 0 (epsilon > 1/2 in compression: the model loses positive "
-                                             "definiteness)."));
+                          dealii::ExcMessage(
+                            "Linear PTT relaxation blows up within the step: 1 + epsilon tr(A - I) = " +
+                            number_to_string(1.0 + k) +
+                            " < 0 (epsilon > 1/2 in compression: the model loses positive "
+                            "definiteness)."));
               const double s = E / denominator;
               u[0] *= s;
               u[1] *= s;
@@ -299,13 +297,14 @@ namespace veisph
             {
               // backward Euler along D = s D**: tau s^2 - b s + c = 0 with tau = tr D**,
               // b = L^2 - 2 + h L^2 + tau, c = L^2 - 2; root in (0, 1) with 2 + s tau < L^2
-              const double L2           = model.L2();
-              const double tau          = u[0] + u[1];
-              const double c            = L2 - 2.0;
-              const double x            = c + h * L2;
-              const double b            = x + tau;
-              const double discriminant = (tau >= 0 ? (x - tau) * (x - tau) + 4.0 * tau * h * L2 : b * b - 4.0 * tau * c);
-              const double s            = 2.0 * c / (b + std::sqrt(discriminant));
+              const double L2  = model.L2();
+              const double tau = u[0] + u[1];
+              const double c   = L2 - 2.0;
+              const double x   = c + h * L2;
+              const double b   = x + tau;
+              const double discriminant =
+                (tau >= 0 ? (x - tau) * (x - tau) + 4.0 * tau * h * L2 : b * b - 4.0 * tau * c);
+              const double s = 2.0 * c / (b + std::sqrt(discriminant));
               u[0] *= s;
               u[1] *= s;
               break;
@@ -329,11 +328,8 @@ namespace veisph
 
 
     void
-    advance_conformation(SymmetricMatrix2        &A,
-                         const Matrix2           &grad_u,
-                         const ConstitutiveModel &model,
-                         const double             Wi,
-                         const double             dt)
+    advance_conformation(SymmetricMatrix2 &A, const Matrix2 &grad_u, const ConstitutiveModel &model, const double Wi,
+                         const double dt)
     {
       if (!model.is_viscoelastic())
         return;

@@ -25,9 +25,9 @@ namespace veisph
     fene_factor(const SymmetricMatrix2 &A, const double L2, const char *model)
     {
       const double T = dealii::trace(A);
-      AssertThrow(T < L2,
-                  dealii::ExcMessage(std::string(model) + ": tr A = " + number_to_string(T) + " >= L^2 = " + number_to_string(L2) +
-                                     " (the dumbbells are over-extended; the model needs tr A < L^2)."));
+      AssertThrow(T < L2, dealii::ExcMessage(std::string(model) + ": tr A = " + number_to_string(T) +
+                                             " >= L^2 = " + number_to_string(L2) +
+                                             " (the dumbbells are over-extended; the model needs tr A < L^2)."));
       return L2 / (L2 - T);
     }
   } // namespace
@@ -135,13 +135,10 @@ namespace veisph
 
 
 
-  const Selection<ConstitutiveModel::Type> ConstitutiveModel::type_names{{"newtonian", Type::newtonian},
-                                                                         {"oldroyd b", Type::oldroyd_b},
-                                                                         {"fene-p", Type::fene_p},
-                                                                         {"fene-cr", Type::fene_cr},
-                                                                         {"linear ptt", Type::linear_ptt},
-                                                                         {"exponential ptt", Type::exponential_ptt},
-                                                                         {"giesekus", Type::giesekus}};
+  const Selection<ConstitutiveModel::Type> ConstitutiveModel::type_names{
+    {"newtonian", Type::newtonian}, {"oldroyd b", Type::oldroyd_b},   {"fene-p", Type::fene_p},
+    {"fene-cr", Type::fene_cr},     {"linear ptt", Type::linear_ptt}, {"exponential ptt", Type::exponential_ptt},
+    {"giesekus", Type::giesekus}};
 
 
 
@@ -156,7 +153,8 @@ namespace veisph
       prm.declare_entry("FENE L2", "100", Patterns::Double(0),
                         "Extensibility L^2 of FENE-P and FENE-CR; must be > 2 (tr A = 2 at rest in 2D).");
       prm.declare_entry("PTT epsilon", "0.25", Patterns::Double(0), "Nonlinearity epsilon >= 0 of the PTT models.");
-      prm.declare_entry("Giesekus alpha", "0.1", Patterns::Double(0, 0.5), "Mobility alpha of Giesekus, 0 < alpha <= 0.5.");
+      prm.declare_entry("Giesekus alpha", "0.1", Patterns::Double(0, 0.5),
+                        "Mobility alpha of Giesekus, 0 < alpha <= 0.5.");
     }
     prm.leave_subsection();
   }

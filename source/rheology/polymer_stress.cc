@@ -70,7 +70,7 @@ namespace veisph
   SymmetricMatrix2
   PolymerStress::conformation_at(const RealParticles &real, const unsigned int i) const
   {
-    const double *   a = &real.properties[std::size_t(i) * layout->n_properties + conformation_offset];
+    const double    *a = &real.properties[std::size_t(i) * layout->n_properties + conformation_offset];
     SymmetricMatrix2 A;
     A[0][0] = a[0];
     A[0][1] = a[1];
@@ -159,7 +159,7 @@ namespace veisph
             // Morris: lap f_i = sum_j 2 V W'(r)/r r^2/(r^2 + eta^2) (f_i - f_j)
             const double r2 = neighbours.offset(i, k).norm_square();
             const double w  = -2.0 * neighbours.dW[k] * r2 / (r2 + morris_eta_h2);
-            const auto & fj = field_images[neighbours.neighbour[k]];
+            const auto  &fj = field_images[neighbours.neighbour[k]];
             sum[0][0] += w * (fj[0][0] - field_real[i][0][0]);
             sum[0][1] += w * (fj[0][1] - field_real[i][0][1]);
             sum[1][1] += w * (fj[1][1] - field_real[i][1][1]);
@@ -202,11 +202,11 @@ namespace veisph
     const double       Wi       = weissenberg_number;
     const double       evss     = rheology.evss_alpha * Wi / (1 - viscosity_ratio);
     const bool         log_form = rheology.formulation == ConformationFormulation::log;
-    double             trace    = 0, eig_min = std::numeric_limits<double>::max();
-    unsigned int       bad_id   = std::numeric_limits<unsigned int>::max();
+    double             trace = 0, eig_min = std::numeric_limits<double>::max();
+    unsigned int       bad_id = std::numeric_limits<unsigned int>::max();
     for (unsigned int i = 0; i < real.n_local; ++i)
       {
-        double *         a = &real.properties[std::size_t(i) * np + conformation_offset];
+        double          *a = &real.properties[std::size_t(i) * np + conformation_offset];
         SymmetricMatrix2 A = ale && !log_form ? field_shifted[i] : conformation_at(real, i);
         if (log_form)
           {
@@ -229,8 +229,8 @@ namespace veisph
         trace   = std::max(trace, tr);
         eig_min = std::min(eig_min, lmin);
         a[0]    = A[0][0];
-        a[1] = a[2] = A[0][1];
-        a[3]        = A[1][1];
+        a[1] = a[2]                = A[0][1];
+        a[3]                       = A[1][1];
         const SymmetricMatrix2 tau = rheology.model.strain_function(A);
         Matrix2                phi;
         for (unsigned int r = 0; r < dim; ++r)
@@ -246,8 +246,8 @@ namespace veisph
         std::ostringstream message;
         message << "the conformation tensor lost positive definiteness or blew up ("
                 << conformation_formulation_names.name(rheology.formulation) << " formulation) at step " << step + 1
-                << ", t = " << time + dt << ": first at particle id " << bad_id << "; min eigenvalue "
-                << eigenvalue_min << ", max tr A " << trace_max
+                << ", t = " << time + dt << ": first at particle id " << bad_id << "; min eigenvalue " << eigenvalue_min
+                << ", max tr A " << trace_max
                 << (log_form ? ". Reduce the time step (subsection Time: 'Elastic coefficient', 'CFL coefficient') "
                                "or add solvent-like stabilisation ('EVSS alpha')." :
                                ". Reduce the time step or use 'Conformation formulation = log'.");

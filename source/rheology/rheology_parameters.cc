@@ -13,8 +13,8 @@ namespace veisph
   namespace Patterns = dealii::Patterns;
 
   const Selection<ConformationFormulation> conformation_formulation_names{{"log", ConformationFormulation::log},
-                                                                         {"plain", ConformationFormulation::plain}};
-  const Selection<MirrorStress> mirror_stress_names{{"extrapolate", MirrorStress::extrapolate},
+                                                                          {"plain", ConformationFormulation::plain}};
+  const Selection<MirrorStress>            mirror_stress_names{{"extrapolate", MirrorStress::extrapolate},
                                                     {"copy", MirrorStress::copy},
                                                     {"reflect", MirrorStress::reflect}};
 
@@ -35,7 +35,8 @@ namespace veisph
                         "with its previous-step gradient; the constitutive equation takes no wall condition), "
                         "'copy' (the source's stress unchanged: zero normal gradient, no lagged gradient) or "
                         "'reflect' (the reference code's rule: normal row negated in the wall frame).");
-      prm.declare_entry("Conformation formulation", "log", Patterns::Selection(conformation_formulation_names.pattern()),
+      prm.declare_entry("Conformation formulation", "log",
+                        Patterns::Selection(conformation_formulation_names.pattern()),
                         "Evolve the matrix logarithm of A (Fattal & Kupferman) or A itself (for comparison).");
       prm.declare_entry("Conformation diffusivity", "0", Patterns::Double(0),
                         "Artificial diffusivity kappa of the conformation equation (of Psi = log A with the log "
@@ -60,8 +61,8 @@ namespace veisph
   RheologyParameters::parse(ParameterHandler &prm, const std::string &source, const PhysicsParameters &physics)
   {
     prm.enter_subsection("Physics");
-    const bool viscoelastic =
-      ConstitutiveModel::type_names.parse(prm.get("Constitutive model")) != ConstitutiveModel::Type::newtonian;
+    const bool viscoelastic = ConstitutiveModel::type_names.parse(prm.get("Constitutive model")) !=
+                              ConstitutiveModel::Type::newtonian;
     evss_alpha                  = prm.get_double("EVSS alpha");
     formulation                 = conformation_formulation_names.parse(prm.get("Conformation formulation"));
     mirror_stress               = mirror_stress_names.parse(prm.get("Mirror stress"));

@@ -9,8 +9,7 @@
 
 namespace veisph
 {
-  Shifting::Shifting(const MPI_Comm comm, const ShiftingParameters &parameters, const Kernel &kernel,
-                     const double dx)
+  Shifting::Shifting(const MPI_Comm comm, const ShiftingParameters &parameters, const Kernel &kernel, const double dx)
     : communicator(comm)
     , parameters(parameters)
     , h(kernel.smoothing_length())
@@ -41,7 +40,7 @@ namespace veisph
         // 'advective': the shift per step in proportion to dt / dt_CFL (at
         // most 1), so that the shifting per unit time does not grow where
         // the viscous or another limit makes the steps shorter
-        const double D     = parameters.coefficient * h * h *
+        const double D = parameters.coefficient * h * h *
                          (parameters.diffusion == ShiftingDiffusion::advective ? std::min(1.0, dt / cfl_bound) : 1.0);
         const double limit = parameters.maximum_shift * h;
         for (unsigned int i = 0; i < n_local; ++i)

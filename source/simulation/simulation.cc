@@ -25,8 +25,7 @@ namespace veisph
     , rank(Utilities::MPI::this_mpi_process(comm))
     , pcout(std::cout, rank == 0)
     , parameters(prm)
-    , kernel(prm.discretisation.kernel,
-             prm.discretisation.smoothing_length_ratio * prm.discretisation.particle_spacing)
+    , kernel(prm.discretisation.kernel, prm.discretisation.smoothing_length_ratio * prm.discretisation.particle_spacing)
     , pressure_solver(comm, prm.pressure_solver)
     , statistics(comm)
     , output(prm.output)
@@ -52,7 +51,7 @@ namespace veisph
   Simulation::get_state(std::vector<unsigned int> &ids, std::vector<Point2> &positions,
                         std::vector<Vector2> &velocities) const
   {
-    const auto &       s  = *impl;
+    const auto        &s  = *impl;
     const unsigned int np = s.layout.n_properties;
     ids.assign(s.real.id.begin(), s.real.id.begin() + s.real.n_local);
     positions.assign(s.real.position.begin(), s.real.position.begin() + s.real.n_local);
@@ -102,7 +101,7 @@ namespace veisph
       }
     else
       {
-        const double clearance     = 0.25 * dx;
+        const double clearance    = 0.25 * dx;
         const auto   fluid_region = make_function(prm.initial_conditions.fluid_region, 1);
         particles->create_lattice(
           [&](const Point2 &x) { return geometry->in_fluid(x, clearance) && fluid_region->value(x) > 0; });
@@ -131,7 +130,7 @@ namespace veisph
 
   void
   Simulation::Implementation::prepare_output_directory(const std::string &original_input,
-                                                        const std::string &used_parameters)
+                                                       const std::string &used_parameters)
   {
     // created and tested on rank 0, the verdict shared
     const std::string &dir = parameters.output.directory;
@@ -270,10 +269,10 @@ namespace veisph
     row_wall       = wall;
     statistics.write_row();
     if (state.step % parameters.output.progress_interval == 0 && !parameters.output.test_mode)
-      pcout << "step " << std::setw(7) << state.step << "  t = " << std::setprecision(6) << std::setw(10)
-            << state.time << "  dt = " << std::setprecision(4) << state.last_dt << "  particles "
-            << particles->n_global_particles() << "  ppe " << last_solve.iterations << " (" << std::setprecision(2)
-            << last_solve.residual << ")  wall " << std::setprecision(4) << wall << " s" << std::endl;
+      pcout << "step " << std::setw(7) << state.step << "  t = " << std::setprecision(6) << std::setw(10) << state.time
+            << "  dt = " << std::setprecision(4) << state.last_dt << "  particles " << particles->n_global_particles()
+            << "  ppe " << last_solve.iterations << " (" << std::setprecision(2) << last_solve.residual << ")  wall "
+            << std::setprecision(4) << wall << " s" << std::endl;
   }
 
 
@@ -314,8 +313,8 @@ namespace veisph
     particles->gather(real);
     load_imbalance = particles->load_imbalance();
     ++n_rebalances;
-    pcout << "load balance at step " << state.step << ": owned particles max/mean " << std::setprecision(4)
-          << before << " -> " << load_imbalance << std::setprecision(6) << std::endl;
+    pcout << "load balance at step " << state.step << ": owned particles max/mean " << std::setprecision(4) << before
+          << " -> " << load_imbalance << std::setprecision(6) << std::endl;
   }
 
 
@@ -385,7 +384,7 @@ namespace veisph
   void
   Simulation::run()
   {
-    auto &      s   = *impl;
+    auto       &s   = *impl;
     const auto &prm = s.parameters;
     s.timer = std::make_unique<TimerOutput>(s.communicator, s.pcout, TimerOutput::never, TimerOutput::wall_times);
     if (!s.state.resumed)

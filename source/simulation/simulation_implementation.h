@@ -127,32 +127,32 @@ namespace veisph
     report_ghost_exchange() const;
 
     // set-up
-    MPI_Comm           communicator;
-    unsigned int       rank;
+    MPI_Comm                   communicator;
+    unsigned int               rank;
     dealii::ConditionalOStream pcout;
     /** Created when the run starts, so that a failed set-up leaves no timer to finalise. */
     std::unique_ptr<dealii::TimerOutput> timer;
-    Parameters                   parameters;
-    Kernel                       kernel;
-    PressureSolver               pressure_solver;
-    dealii::Timer                wall_clock;
+    Parameters                           parameters;
+    Kernel                               kernel;
+    PressureSolver                       pressure_solver;
+    dealii::Timer                        wall_clock;
 
     // physics
     /** dx, h, V = dx^2; viscosity: the total 1/Re; momentum_viscosity: the predictor's. */
-    double                         dx = 0, h = 0, volume = 0, viscosity = 0, momentum_viscosity = 0;
-    std::unique_ptr<BodyForce>     body_force;
-    std::unique_ptr<Geometry>      geometry;
+    double                     dx = 0, h = 0, volume = 0, viscosity = 0, momentum_viscosity = 0;
+    std::unique_ptr<BodyForce> body_force;
+    std::unique_ptr<Geometry>  geometry;
     /** The polymer stress of a viscoelastic scene (nullptr: Newtonian). */
-    std::unique_ptr<PolymerStress> polymer;
-    std::unique_ptr<Shifting>      shifting;
+    std::unique_ptr<PolymerStress>   polymer;
+    std::unique_ptr<Shifting>        shifting;
     std::unique_ptr<TimeStepControl> time_step;
-    operators::LaplacianType       laplacian_type = operators::LaplacianType::consistent;
+    operators::LaplacianType         laplacian_type = operators::LaplacianType::consistent;
     /** Whether the PPE uses the viscous Laplacian's weights (then they are stored per pair). */
-    bool                           same_laplacian = false;
+    bool same_laplacian = false;
     /** Whether wall mirrors carry the wall-curvature correction. */
-    bool                           wall_curvature = false;
+    bool wall_curvature = false;
     /** 'Time/Scheme = verlet': the step uses the pressure gradient of its start. */
-    bool                           verlet = false;
+    bool verlet = false;
 
     // the particles and the fields they carry
     PropertyLayout                  layout;
@@ -160,13 +160,13 @@ namespace veisph
     unsigned int                    velocity_offset = 0;
     unsigned int                    pressure_offset = 0;
     /** With 'Initial guess = extrapolated': particles also store the pressure of the step before. */
-    bool                            extrapolate_pressure     = false;
-    unsigned int                    previous_pressure_offset = 0;
+    bool         extrapolate_pressure     = false;
+    unsigned int previous_pressure_offset = 0;
     /** Whether particles store their grad p of the last step (wall curvature correction, Verlet). */
-    bool                            store_pressure_gradient  = false;
-    unsigned int                    pressure_gradient_offset = 0;
+    bool         store_pressure_gradient  = false;
+    unsigned int pressure_gradient_offset = 0;
     /** The particles at the start of the current step, to return to if it fails. */
-    ParticleSnapshot                snapshot;
+    ParticleSnapshot snapshot;
 
     // the state of the run and what it writes
     RunState                         state;
@@ -174,27 +174,27 @@ namespace veisph
     std::unique_ptr<ReferenceErrors> errors;
     OutputWriter                     output;
     Checkpointer                     checkpointer;
-    unsigned int                     n_rebalances             = 0;
+    unsigned int                     n_rebalances = 0;
     /** max / mean of the owned particles at the last load check. */
-    double                           load_imbalance = 1;
+    double load_imbalance = 1;
 
     // the step's data
-    RealParticles          real;
-    CandidateSet           candidates;
-    NeighbourList          neighbours;
+    RealParticles real;
+    CandidateSet  candidates;
+    NeighbourList neighbours;
     /** Per step, for statistics.csv. */
     PressureSolver::Result last_solve;
     double                 max_shift = 0;
     unsigned int           n_mirrors = 0;
     /** Kinetic energy and max |u| of the last statistics row. */
-    double                 kinetic_energy = 0, max_speed = 0;
-    double                 row_wall = 0;
+    double kinetic_energy = 0, max_speed = 0;
+    double row_wall = 0;
     /** Verlet: the weight of the pressure gradient of the step's start (0: an Euler step). */
-    double                 start_weight = 0;
-    std::vector<Vector2>   u_old, u_star, u_cand, delta_r, lap_u, grad_p;
-    std::vector<Matrix2>   grad_u;
-    std::vector<double>    div_u, pressure, p_cand;
-    std::vector<Point2>    x_old;
+    double               start_weight = 0;
+    std::vector<Vector2> u_old, u_star, u_cand, delta_r, lap_u, grad_p;
+    std::vector<Matrix2> grad_u;
+    std::vector<double>  div_u, pressure, p_cand;
+    std::vector<Point2>  x_old;
   };
 } // namespace veisph
 

@@ -21,19 +21,19 @@ namespace veisph
   void
   Simulation::Implementation::advance()
   {
-    const TimeStep step_size = choose_time_step();         // 1. time step
+    const TimeStep step_size = choose_time_step(); // 1. time step
     const double   dt        = step_size.dt;
     const double   t_new     = state.time + dt;
-    move_and_sort(dt);                                     // 2. predicted positions, re-binned
-    add_boundary_candidates(t_new);                        // 3. mirrors and periodic images
-    build_neighbour_lists();                               // 4. neighbour lists
-    compute_corrections();                                 // 5. Bonet-Lok and Laplacian weights
-    compute_shifting(step_size);                           // 6. shifting displacement
-    compute_viscous_terms();                               // 7. lap u^n, grad u^n
-    update_polymer_stress(dt);                             // 8. conformation, polymer force
-    predict_velocity(dt);                                  // 9. u*, div u*
-    solve_pressure(t_new);                                 // 10. pressure Poisson equation
-    project_and_move(dt, t_new);                           // 11. u^{n+1}, r^{n+1}
+    move_and_sort(dt);              // 2. predicted positions, re-binned
+    add_boundary_candidates(t_new); // 3. mirrors and periodic images
+    build_neighbour_lists();        // 4. neighbour lists
+    compute_corrections();          // 5. Bonet-Lok and Laplacian weights
+    compute_shifting(step_size);    // 6. shifting displacement
+    compute_viscous_terms();        // 7. lap u^n, grad u^n
+    update_polymer_stress(dt);      // 8. conformation, polymer force
+    predict_velocity(dt);           // 9. u*, div u*
+    solve_pressure(t_new);          // 10. pressure Poisson equation
+    project_and_move(dt, t_new);    // 11. u^{n+1}, r^{n+1}
     state.time = t_new;
     ++state.step;
     if (state.step == 1 && !parameters.output.test_mode)
@@ -46,9 +46,9 @@ namespace veisph
   Simulation::Implementation::choose_time_step()
   {
     TimerOutput::Scope scope(*timer, "time step");
-    const TimeStep     step_size = time_step->compute(real, layout.n_properties, velocity_offset, *body_force,
-                                                  state.time, state.step, state.next_output_time);
-    state.last_dt                = step_size.dt;
+    const TimeStep step_size = time_step->compute(real, layout.n_properties, velocity_offset, *body_force, state.time,
+                                                  state.step, state.next_output_time);
+    state.last_dt            = step_size.dt;
     // Verlet: weight of the pressure gradient of the step's start (the
     // first step of a run has none and is an Euler step)
     start_weight = verlet && state.step > 0 ? 0.5 : 0.0;
@@ -92,9 +92,9 @@ namespace veisph
     if (!(cells_moved < 0.5))
       {
         std::ostringstream message;
-        message << "A particle would move " << cells_moved << " background cells (width " << cell[0] << " x "
-                << cell[1] << "; at most 0.5 are allowed) in step " << state.step + 1
-                << ", t = " << state.time + dt << " (dt = " << dt
+        message << "A particle would move " << cells_moved << " background cells (width " << cell[0] << " x " << cell[1]
+                << "; at most 0.5 are allowed) in step " << state.step + 1 << ", t = " << state.time + dt
+                << " (dt = " << dt
                 << "): the time step is too long for the particle speeds (subsection Time: 'CFL coefficient', "
                    "'Viscous coefficient', 'Maximum time step').";
         throw RunFailure(message.str());
@@ -159,7 +159,7 @@ namespace veisph
   Simulation::Implementation::compute_corrections()
   {
     TimerOutput::Scope scope(*timer, "corrections");
-    const auto &       d = parameters.discretisation;
+    const auto        &d = parameters.discretisation;
     // The viscous Laplacian's weights are stored only if the PPE uses them;
     // otherwise they are applied to u^n as they are formed, with grad u^n
     // (the ALE term, the polymer update) in the same pass.
@@ -260,8 +260,8 @@ namespace veisph
       {
         std::ostringstream message;
         message << "pressure solve did not converge at step " << state.step + 1 << ", t = " << t_new << ": "
-                << last_solve.iterations << " iterations, relative residual " << last_solve.residual
-                << " > tolerance " << parameters.pressure_solver.tolerance;
+                << last_solve.iterations << " iterations, relative residual " << last_solve.residual << " > tolerance "
+                << parameters.pressure_solver.tolerance;
         // the residual is global: every rank decides alike
         if (parameters.pressure_solver.on_failure != OnNonConvergence::warn)
           throw RunFailure(message.str() + " (subsection Pressure solver: 'Tolerance', 'Maximum iterations', "
@@ -286,11 +286,11 @@ namespace veisph
     for (unsigned int i = 0; i < n_local; ++i)
       {
         const Vector2 f     = body_force->value(real.position[i]);
-        double *      props = &real.properties[std::size_t(i) * np];
+        double       *props = &real.properties[std::size_t(i) * np];
         // (Verlet: grad p^n is still in the properties; it is replaced by grad p^{n+1} below)
-        const Vector2 grad_p_start =
-          start_weight == 0 ? Vector2() :
-                              Vector2({props[pressure_gradient_offset], props[pressure_gradient_offset + 1]});
+        const Vector2 grad_p_start = start_weight == 0 ?
+                                       Vector2() :
+                                       Vector2({props[pressure_gradient_offset], props[pressure_gradient_offset + 1]});
         // (with start_weight = 0 the Euler step, bitwise: 1 * g = g and x - 0 = x)
         const Vector2 u_new = u_star[i] + dt * (f - (1 - start_weight) * grad_p[i] - start_weight * grad_p_start);
         if (!(std::isfinite(u_new[0]) && std::isfinite(u_new[1]) && std::isfinite(pressure[i])))
@@ -312,8 +312,8 @@ namespace veisph
       }
     bad_id = Utilities::MPI::min(bad_id, communicator);
     if (bad_id != std::numeric_limits<unsigned int>::max())
-      throw RunFailure("Non-finite velocity or pressure at step " + std::to_string(state.step + 1) + ", t = " +
-                       std::to_string(t_new) + ", first at particle id " + std::to_string(bad_id) + ".");
+      throw RunFailure("Non-finite velocity or pressure at step " + std::to_string(state.step + 1) +
+                       ", t = " + std::to_string(t_new) + ", first at particle id " + std::to_string(bad_id) + ".");
     real.position.resize(n_local);
     real.properties.resize(std::size_t(n_local) * np);
     real.n_ghost = 0;

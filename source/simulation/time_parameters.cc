@@ -20,7 +20,8 @@ namespace veisph
   {
     prm.enter_subsection("Time");
     {
-      prm.declare_entry("End time", "1.0", Patterns::Double(0), "Simulated (dimensionless) time at which the run stops.");
+      prm.declare_entry("End time", "1.0", Patterns::Double(0),
+                        "Simulated (dimensionless) time at which the run stops.");
       prm.declare_entry("CFL coefficient", "0.2", Patterns::Double(0),
                         "dt <= C h / max|u|. The reference code uses 0.4; veisph defaults to 0.2, because at 0.4 "
                         "Taylor-Green at dx = 1/50 (a CFL-limited step) developed a kinetic-energy burst.");

@@ -25,16 +25,18 @@ namespace veisph
                         "Discrete Laplacian of the viscous term: 'morris' (the "
                         "reference's regularised form, biased) or 'consistent' (weighted least-squares, exact for "
                         "quadratic fields).");
-      prm.declare_entry("Pressure Laplacian", "morris", Patterns::Selection(operators::laplacian_names.pattern() + "|same"),
+      prm.declare_entry("Pressure Laplacian", "morris",
+                        Patterns::Selection(operators::laplacian_names.pattern() + "|same"),
                         "Discrete Laplacian of the pressure Poisson equation: 'morris' (symmetric, keeps the "
                         "projection energy-stable), 'consistent', or 'same' as the viscous 'Laplacian'.");
-      prm.declare_entry("Least-squares weight", "kernel", Patterns::Selection("kernel|kernel gradient"),
-                        "Weights of the consistent Laplacian's least-squares fit: 'kernel', W(r), or 'kernel "
-                        "gradient', -V W'(r)/r, which the pairs store already, so that no kernel is evaluated "
-                        "again (Oldroyd-B channel at dx = 1/30: corrections 1.01 -> 0.65 us per particle-step; "
-                        "mean L2 error 5.34e-3 -> 5.42e-3; Newtonian Poiseuille errors about 20% larger, both "
-                        "second order; prm/poiseuille.prm uses it). Needs 'Laplacian = consistent'. doc/performance.md, "
-                        "'Corrections'.");
+      prm.declare_entry(
+        "Least-squares weight", "kernel", Patterns::Selection("kernel|kernel gradient"),
+        "Weights of the consistent Laplacian's least-squares fit: 'kernel', W(r), or 'kernel "
+        "gradient', -V W'(r)/r, which the pairs store already, so that no kernel is evaluated "
+        "again (Oldroyd-B channel at dx = 1/30: corrections 1.01 -> 0.65 us per particle-step; "
+        "mean L2 error 5.34e-3 -> 5.42e-3; Newtonian Poiseuille errors about 20% larger, both "
+        "second order; prm/poiseuille.prm uses it). Needs 'Laplacian = consistent'. doc/performance.md, "
+        "'Corrections'.");
       prm.declare_entry("Morris regulariser", "0.01", Patterns::Double(0),
                         "eta in L_ij = -2 r.G/(r^2 + eta h^2) of the Morris Laplacian (0.01 in the reference).");
       prm.declare_entry("Wall curvature correction", "true", Patterns::Bool(),
@@ -60,21 +62,20 @@ namespace veisph
   DiscretisationParameters::parse(ParameterHandler &prm, const std::string &source)
   {
     prm.enter_subsection("Discretisation");
-    particle_spacing          = prm.get_double("Particle spacing");
-    smoothing_length_ratio    = prm.get_double("Smoothing length ratio");
-    kernel                    = Kernel::type_names.parse(prm.get("Kernel"));
-    laplacian                 = operators::laplacian_names.parse(prm.get("Laplacian"));
+    particle_spacing           = prm.get_double("Particle spacing");
+    smoothing_length_ratio     = prm.get_double("Smoothing length ratio");
+    kernel                     = Kernel::type_names.parse(prm.get("Kernel"));
+    laplacian                  = operators::laplacian_names.parse(prm.get("Laplacian"));
     const std::string pressure = prm.get("Pressure Laplacian");
-    pressure_laplacian        = pressure == "same" ? laplacian : operators::laplacian_names.parse(pressure);
-    morris_regulariser        = prm.get_double("Morris regulariser");
-    gradient_weight           = prm.get("Least-squares weight") == "kernel gradient";
-    cell_width_factor         = prm.get_integer("Cell width factor");
-    wall_curvature_correction = prm.get_bool("Wall curvature correction");
-    single_precision_weights  = prm.get("Pair weight precision") == "single";
+    pressure_laplacian         = pressure == "same" ? laplacian : operators::laplacian_names.parse(pressure);
+    morris_regulariser         = prm.get_double("Morris regulariser");
+    gradient_weight            = prm.get("Least-squares weight") == "kernel gradient";
+    cell_width_factor          = prm.get_integer("Cell width factor");
+    wall_curvature_correction  = prm.get_bool("Wall curvature correction");
+    single_precision_weights   = prm.get("Pair weight precision") == "single";
     prm.leave_subsection();
     require_positive(particle_spacing, source, "Discretisation", "Particle spacing");
-    if (pressure_laplacian == operators::LaplacianType::consistent &&
-        laplacian != operators::LaplacianType::consistent)
+    if (pressure_laplacian == operators::LaplacianType::consistent && laplacian != operators::LaplacianType::consistent)
       input_error(source, "Discretisation", "Pressure Laplacian",
                   "'consistent' needs 'Laplacian = consistent' (the PPE then uses the viscous term's weights)");
     if (gradient_weight && laplacian != operators::LaplacianType::consistent)

@@ -20,8 +20,8 @@ namespace veisph
     const double       s2      = support * support;
 
     const std::size_t previous_pairs = neighbour.size();
-    position = &candidates.position;
-    this->kernel = std::make_unique<Kernel>(kernel);
+    position                         = &candidates.position;
+    this->kernel                     = std::make_unique<Kernel>(kernel);
     start.assign(n_local + 1, 0);
     if (concentration_gradient != nullptr)
       concentration_gradient->value.assign(n_local, Vector2());
@@ -39,7 +39,7 @@ namespace veisph
     // then the kernel is evaluated for those only.
     for (unsigned int i = 0; i < n_local; ++i)
       {
-        const Point2 &     xi = candidates.position[i];
+        const Point2      &xi = candidates.position[i];
         const unsigned int bx = bin_of[i] % nx;
         const unsigned int by = bin_of[i] / nx;
         unsigned int       m  = 0;
@@ -75,11 +75,10 @@ namespace veisph
             dW.set(begin + q, volume * dw / dist);
             if (concentration_gradient != nullptr)
               {
-                const ConcentrationGradient &c  = *concentration_gradient;
-                const Vector2                r  = xi - candidates.position[hit[q]];
-                const double                 s  = w / c.reference_value;
-                const double                 sn = c.tensile_exponent == 4.0 ? (s * s) * (s * s) :
-                                                                              std::pow(s, c.tensile_exponent);
+                const ConcentrationGradient &c = *concentration_gradient;
+                const Vector2                r = xi - candidates.position[hit[q]];
+                const double                 s = w / c.reference_value;
+                const double sn = c.tensile_exponent == 4.0 ? (s * s) * (s * s) : std::pow(s, c.tensile_exponent);
                 gc += (1.0 + c.tensile_coefficient * sn) * (dW[begin + q] * r);
               }
           }
@@ -110,7 +109,7 @@ namespace veisph
     // then visits neighbours in a partition-independent order. (Half-support
     // bins test about 6.25 s^2 of area per particle for the pi s^2 that hold
     // its neighbours, against 9 s^2 with bins of side s.)
-    Point2        lo, hi;
+    Point2 lo, hi;
     candidates.owned_bounding_box(0, lo, hi);
     const double inv = reach / support;
     long         b_lo[2], b_hi[2];

@@ -80,10 +80,10 @@ namespace veisph
       struct CorrectionOptions
       {
         /** Applied to a field (no weights stored). */
-        bool   fused;
-        bool   consistent;
+        bool fused;
+        bool consistent;
         /** Also the gradient of the field. */
-        bool   with_gradient;
+        bool with_gradient;
         /** The least-squares weights -V W'(r)/r instead of W(r). */
         bool   gradient_weight;
         double eta_h2;
@@ -94,11 +94,11 @@ namespace veisph
       struct PairSums
       {
         /** M = -sum G (x) r of the Bonet-Lok correction. */
-        double  m00 = 0, m01 = 0, m10 = 0, m11 = 0;
+        double m00 = 0, m01 = 0, m10 = 0, m11 = 0;
         /** The weighted least-squares matrix (lower triangle) of the consistent Laplacian. */
-        double  M[5][5] = {};
+        double M[5][5] = {};
         /** sum w d (x) du of the consistent Laplacian applied to the field. */
-        double  moments[5][2] = {};
+        double moments[5][2] = {};
         /** sum du (x) G of the field's gradient. */
         Matrix2 H;
         /** The Morris Laplacian of the field. */
@@ -254,11 +254,10 @@ namespace veisph
         else
           for (std::size_t k = b; k < e; ++k)
             {
-              const Vector2 r    = nl.offset(i, k);
-              const double  zx   = -r[0] * o.inv_h, zy = -r[1] * o.inv_h;
-              const double  dots = s[0] * zx + s[1] * zy + s[2] * 0.5 * zx * zx + s[3] * zx * zy +
-                                  s[4] * 0.5 * zy * zy;
-              L[k] = scale * L[k] * dots;
+              const Vector2 r  = nl.offset(i, k);
+              const double  zx = -r[0] * o.inv_h, zy = -r[1] * o.inv_h;
+              const double  dots = s[0] * zx + s[1] * zy + s[2] * 0.5 * zx * zx + s[3] * zx * zy + s[4] * 0.5 * zy * zy;
+              L[k]               = scale * L[k] * dots;
             }
         return true;
       }
@@ -282,20 +281,22 @@ namespace veisph
         longest = std::max(longest, nl.start[i + 1] - nl.start[i]);
       std::vector<double> scratch(longest);
       prepare_weight_storage(nl, fused, laplacian_of_field, gradient_of_field);
-      const CorrectionOptions o{fused,           laplacian == LaplacianType::consistent,
+      const CorrectionOptions o{fused,
+                                laplacian == LaplacianType::consistent,
                                 fused && gradient_of_field != nullptr,
-                                gradient_weight, morris_regulariser * h * h,
+                                gradient_weight,
+                                morris_regulariser * h * h,
                                 1.0 / h};
       unsigned int            n_fallback = 0;
       for (unsigned int i = 0; i < n; ++i)
         {
           const std::size_t b = nl.start[i], e = nl.start[i + 1];
-          double *          L = scratch.data() - b; // L[k] for k in [b, e)
+          double           *L  = scratch.data() - b; // L[k] for k in [b, e)
           const Vector2     fi = fused ? (*field)[i] : Vector2();
           PairSums          sums;
           sum_pairs(nl, i, b, e, L, field, fi, o, sums);
-          const Matrix2 B = invert_bonet_lok(sums);
-          nl.B[i]         = B;
+          const Matrix2 B    = invert_bonet_lok(sums);
+          nl.B[i]            = B;
           bool    use_morris = !o.consistent;
           Vector2 lap;
           if (o.consistent && !consistent_laplacian(nl, i, b, e, sums, o, L, lap))
@@ -414,7 +415,7 @@ namespace veisph
       div.resize(n);
       for (unsigned int i = 0; i < n; ++i)
         {
-          const Matrix2 &        B = nl.B[i];
+          const Matrix2         &B = nl.B[i];
           Vector2                s;
           std::array<Vector2, 4> g;
           for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)

@@ -43,9 +43,9 @@ namespace veisph
     std::vector<Vector2>       velocity_offset;
     std::vector<double>        pressure_offset;
     /** Periodic translation contained in the candidate's position (zero for reals and mirrors). */
-    std::vector<Vector2>       shift;
+    std::vector<Vector2> shift;
     /** Unit normal of the mirroring wall (from the mirror towards the fluid), for tensor rules. */
-    std::vector<Vector2>       normal;
+    std::vector<Vector2> normal;
     /** A key independent of the MPI partition: fixes the summation order. */
     std::vector<std::uint64_t> key;
 

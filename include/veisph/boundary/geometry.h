@@ -27,9 +27,9 @@ namespace veisph
    */
   struct Patch
   {
-    Point2       a;
-    Point2       b;
-    PatchType    type = PatchType::wall;
+    Point2    a;
+    Point2    b;
+    PatchType type = PatchType::wall;
     /** Index (0-based) of the partner patch; only for periodic patches. */
     unsigned int partner = 0;
     /**
@@ -81,12 +81,10 @@ namespace veisph
      * Build and validate. @p source names the input (file name) for error
      * messages. Throws ExcMessage naming the parameter on invalid input.
      */
-    Geometry(const std::vector<Point2> &     nodes,
-             const std::vector<PatchType> &  types,
-             const std::vector<int> &        partners_one_based,
+    Geometry(const std::vector<Point2> &nodes, const std::vector<PatchType> &types,
+             const std::vector<int>                                                 &partners_one_based,
              const std::vector<std::function<double(const Point2 &, const double)>> &velocities,
-             const std::vector<Circle> &     circles,
-             const std::string &             source);
+             const std::vector<Circle> &circles, const std::string &source);
 
     const std::vector<Patch> &
     get_patches() const
@@ -100,8 +98,16 @@ namespace veisph
     }
 
     /** Lower-left and upper-right corners of the polygon's bounding box. */
-    Point2 lower() const { return lower_corner; }
-    Point2 upper() const { return upper_corner; }
+    Point2
+    lower() const
+    {
+      return lower_corner;
+    }
+    Point2
+    upper() const
+    {
+      return upper_corner;
+    }
 
     /** Whether the domain is periodic in direction @p d (0 = x, 1 = y). */
     bool

@@ -26,9 +26,9 @@ namespace veisph
   /** Subsection Geometry: the boundary polygon, its patches and the circles. */
   struct GeometryParameters
   {
-    std::vector<Point2>      nodes;
-    std::vector<PatchType>   patch_types;
-    std::vector<int>         periodic_partners;
+    std::vector<Point2>    nodes;
+    std::vector<PatchType> patch_types;
+    std::vector<int>       periodic_partners;
     /** Tangential speed of each patch as an expression of x, y, t. */
     std::vector<std::string> patch_velocities;
     /** (centre x, centre y, signed radius, angular velocity) per circle. */

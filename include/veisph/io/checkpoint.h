@@ -29,11 +29,11 @@ namespace veisph
       double       last_dt        = 0;
       unsigned int output_counter = 0;
       /** Step of the last particle output (to avoid writing it twice). */
-      unsigned int last_output_step = 0;
-      double       next_output_time = 0;
-      double       max_linf_error   = 0;
+      unsigned int last_output_step     = 0;
+      double       next_output_time     = 0;
+      double       max_linf_error       = 0;
       unsigned int n_structure_rebuilds = 0;
-      double       wall_seconds     = 0;
+      double       wall_seconds         = 0;
       /** Sizes of statistics.csv and errors.csv when the checkpoint was written. */
       std::uintmax_t statistics_bytes = 0;
       std::uintmax_t errors_bytes     = 0;

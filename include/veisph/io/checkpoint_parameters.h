@@ -17,15 +17,15 @@ namespace veisph
   struct CheckpointParameters
   {
     /** Steps between checkpoints (0: none by step count). */
-    unsigned int interval_steps   = 0;
+    unsigned int interval_steps = 0;
     /** Wall-clock minutes between checkpoints (0: none by wall time). */
-    double       interval_minutes = 0;
+    double interval_minutes = 0;
     /** How many checkpoints to keep (the oldest is removed). */
-    unsigned int keep             = 2;
+    unsigned int keep = 2;
     /** Write a checkpoint when the run ends (normally or by a failure). */
-    bool         at_end           = true;
+    bool at_end = true;
     /** Checkpoint directory (or output directory) to resume from; empty: start afresh. */
-    std::string  resume;
+    std::string resume;
 
     /** Whether checkpoints are written during the run (an interval > 0). */
     bool

@@ -35,14 +35,14 @@ namespace veisph
     /** What a checkpoint stores and a resume restores. */
     struct Run
     {
-      RunState &            state;
-      ParticleSystem &      particles;
+      RunState             &state;
+      ParticleSystem       &particles;
       const PropertyLayout &layout;
-      StatisticsTable &     statistics;
-      ReferenceErrors &     errors;
-      OutputWriter &        output;
+      StatisticsTable      &statistics;
+      ReferenceErrors      &errors;
+      OutputWriter         &output;
       /** The particle spacing of the case. */
-      double                dx;
+      double dx;
     };
 
     Checkpointer(const MPI_Comm comm, const CheckpointParameters &parameters, const std::string &output_directory,
@@ -90,8 +90,8 @@ namespace veisph
   private:
     /** Continue statistics.csv and errors.csv from the checkpoint @p chosen (rank 0; returns an error or ""). */
     std::string
-    continue_tables(const std::string &chosen, const std::uintmax_t statistics_bytes,
-                    const std::uintmax_t errors_bytes, Run &run) const;
+    continue_tables(const std::string &chosen, const std::uintmax_t statistics_bytes, const std::uintmax_t errors_bytes,
+                    Run &run) const;
 
     MPI_Comm             communicator;
     unsigned int         rank;

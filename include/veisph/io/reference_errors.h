@@ -73,7 +73,7 @@ namespace veisph
     bool              is_root;
     ReferenceSolution solution;
     bool              test_mode;
-    const Geometry &  geometry;
+    const Geometry   &geometry;
     double            reynolds_number, weissenberg_number, viscosity_ratio;
     double            force_x;
     double            viscosity;

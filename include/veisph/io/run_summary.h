@@ -42,12 +42,12 @@ namespace veisph
   /** What run_summary.csv reports besides the hashes and the memory. */
   struct RunSummary
   {
-    unsigned int steps           = 0;
-    unsigned int particles       = 0;
-    double       wall_seconds    = 0;
-    unsigned int rebalances      = 0;
-    double       load_imbalance  = 1;
-    std::uint64_t state_hash     = 0;
+    unsigned int                                       steps          = 0;
+    unsigned int                                       particles      = 0;
+    double                                             wall_seconds   = 0;
+    unsigned int                                       rebalances     = 0;
+    double                                             load_imbalance = 1;
+    std::uint64_t                                      state_hash     = 0;
     std::vector<std::pair<std::string, std::uint64_t>> field_hashes;
   };
 

@@ -54,7 +54,7 @@ namespace veisph
   private:
     struct Column
     {
-      std::string             name;
+      std::string name;
       /** Significant digits; 0: a whole number. */
       unsigned int            digits;
       std::function<double()> value;

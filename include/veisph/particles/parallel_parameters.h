@@ -17,11 +17,11 @@ namespace veisph
   struct ParallelParameters
   {
     /** Repartition the background mesh by particle count when the ranks' loads differ. */
-    bool         load_balancing      = true;
+    bool load_balancing = true;
     /** Steps between load checks. */
-    unsigned int balance_interval    = 50;
+    unsigned int balance_interval = 50;
     /** Repartition when max / mean of the owned particles exceeds this. */
-    double       imbalance_threshold = 1.05;
+    double imbalance_threshold = 1.05;
 
     /** Declare the entries of subsection Parallel. */
     static void

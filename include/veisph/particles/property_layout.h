@@ -33,7 +33,7 @@ namespace veisph
       std::string  name;
       unsigned int n_components;
       /** Written as a vector (of dim components) in the output. */
-      bool         is_vector;
+      bool is_vector;
       /** Index of the first component in a particle's properties. */
       unsigned int offset;
       /**

@@ -24,7 +24,7 @@ namespace veisph
     /** Global row of each particle in the pressure system. */
     std::vector<unsigned int> row;
     /** Properties, n_properties per particle, in the PropertyLayout order. */
-    std::vector<double>       properties;
+    std::vector<double> properties;
 
     unsigned int
     size() const

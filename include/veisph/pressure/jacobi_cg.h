@@ -19,8 +19,8 @@ namespace veisph
   {
     unsigned int iterations = 0;
     /** |r| at the end. */
-    double       residual = 0;
-    bool         converged = false;
+    double residual  = 0;
+    bool   converged = false;
   };
 
   /**

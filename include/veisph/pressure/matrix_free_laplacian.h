@@ -7,9 +7,9 @@
 #include <deal.II/base/mpi.h>
 
 #include <veisph/boundary/candidates.h>
+#include <veisph/pressure/trilinos_forward.h>
 #include <veisph/sph/neighbour_list.h>
 #include <veisph/sph/operators.h>
-#include <veisph/pressure/trilinos_forward.h>
 
 #include <memory>
 #include <vector>
@@ -81,7 +81,7 @@ namespace veisph
   private:
     struct Implementation;
     std::unique_ptr<Implementation> impl;
-    const PairWeights *             stored_weights = nullptr;
+    const PairWeights              *stored_weights = nullptr;
     PairWeights                     own_weights;
   };
 } // namespace veisph

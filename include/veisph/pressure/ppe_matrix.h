@@ -48,20 +48,20 @@ namespace veisph
     /** What fill() and rebuild() need of the step. */
     struct Rows
     {
-      const NeighbourList &              nl;
+      const NeighbourList               &nl;
       const operators::LaplacianWeights &weights;
-      const CandidateSet &               candidates;
+      const CandidateSet                &candidates;
       /** The global row of every real particle. */
-      const std::vector<unsigned int> &  rows;
-      const std::vector<unsigned int> &  ids;
+      const std::vector<unsigned int> &rows;
+      const std::vector<unsigned int> &ids;
       /** b_i of every owned particle, without the mirror terms. */
-      const std::vector<double> &        rhs;
+      const std::vector<double> &rhs;
       /** The first owned row. */
-      unsigned int                       offset;
+      unsigned int offset;
       /** The id of the particle whose row keeps only its diagonal (none: the largest unsigned). */
-      unsigned int                       pinned_id;
+      unsigned int pinned_id;
       /** Whether the structure may hold entries the rows do not need (not for AMG). */
-      bool                               superset_allowed;
+      bool superset_allowed;
     };
 
     /** Whether a structure exists. */
@@ -109,10 +109,10 @@ namespace veisph
     bool                                   structure = false;
 
     // the CRS arrays of the product
-    const Epetra_CrsMatrix *       epetra      = nullptr;
-    int *                          row_pointer = nullptr;
-    int *                          column      = nullptr;
-    double *                       value       = nullptr;
+    const Epetra_CrsMatrix        *epetra      = nullptr;
+    int                           *row_pointer = nullptr;
+    int                           *column      = nullptr;
+    double                        *value       = nullptr;
     int                            n_rows      = 0;
     std::unique_ptr<Epetra_Vector> column_vector;
 

@@ -7,9 +7,9 @@
 #include <deal.II/base/mpi.h>
 
 #include <veisph/boundary/candidates.h>
+#include <veisph/pressure/pressure_solver_parameters.h>
 #include <veisph/sph/neighbour_list.h>
 #include <veisph/sph/operators.h>
-#include <veisph/pressure/pressure_solver_parameters.h>
 
 #include <memory>
 #include <vector>
@@ -53,7 +53,7 @@ namespace veisph
       double       residual   = 0;
       bool         converged  = true;
       /** Whether the matrix structure had to be rebuilt in this solve. */
-      bool         structure_rebuilt = false;
+      bool structure_rebuilt = false;
     };
 
     PressureSolver(const MPI_Comm comm, const PressureSolverParameters &parameters);
@@ -68,9 +68,9 @@ namespace veisph
      * particles only). @p pin: whether to fix the constant.
      */
     Result
-    solve(const NeighbourList &nl, const operators::LaplacianWeights &laplacian_weights, const CandidateSet &candidates, const std::vector<unsigned int> &rows,
-          const std::vector<unsigned int> &ids, const std::vector<double> &rhs, const bool pin,
-          std::vector<double> &pressure, dealii::TimerOutput &timer);
+    solve(const NeighbourList &nl, const operators::LaplacianWeights &laplacian_weights, const CandidateSet &candidates,
+          const std::vector<unsigned int> &rows, const std::vector<unsigned int> &ids, const std::vector<double> &rhs,
+          const bool pin, std::vector<double> &pressure, dealii::TimerOutput &timer);
 
   private:
     struct Implementation;

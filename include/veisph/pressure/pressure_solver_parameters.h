@@ -75,11 +75,11 @@ namespace veisph
     OnNonConvergence on_failure         = OnNonConvergence::stop;
     Preconditioner   preconditioner     = Preconditioner::jacobi;
     /** Apply the operator from the neighbour list (true) or as an assembled matrix. */
-    bool             matrix_free        = true;
-    NullSpace        null_space         = NullSpace::mean;
-    KrylovMethod     method             = KrylovMethod::bicgstab;
+    bool         matrix_free = true;
+    NullSpace    null_space  = NullSpace::mean;
+    KrylovMethod method      = KrylovMethod::bicgstab;
     /** Matrix-free operator: pair weights stored in float (vectors and sums stay double). */
-    bool             single_precision_operator = false;
+    bool single_precision_operator = false;
 
     /** Declare the entries of subsection Pressure solver. */
     static void

@@ -4,8 +4,8 @@
 #ifndef veisph_rheology_conformation_h
 #define veisph_rheology_conformation_h
 
-#include <veisph/rheology/constitutive_model.h>
 #include <veisph/core/types.h>
+#include <veisph/rheology/constitutive_model.h>
 
 namespace veisph
 {
@@ -128,11 +128,8 @@ namespace veisph
      * @param[in] dt the time step.
      */
     void
-    advance_log_conformation(SymmetricMatrix2       &Psi,
-                             const Matrix2          &grad_u,
-                             const ConstitutiveModel &model,
-                             const double            Wi,
-                             const double            dt);
+    advance_log_conformation(SymmetricMatrix2 &Psi, const Matrix2 &grad_u, const ConstitutiveModel &model,
+                             const double Wi, const double dt);
 
     /**
      * One explicit Euler step of the plain conformation equation (1c):
@@ -143,11 +140,8 @@ namespace veisph
      * leaves A unchanged (and ignores Wi); otherwise throws if Wi <= 0.
      */
     void
-    advance_conformation(SymmetricMatrix2       &A,
-                         const Matrix2          &grad_u,
-                         const ConstitutiveModel &model,
-                         const double            Wi,
-                         const double            dt);
+    advance_conformation(SymmetricMatrix2 &A, const Matrix2 &grad_u, const ConstitutiveModel &model, const double Wi,
+                         const double dt);
   } // namespace conformation
 } // namespace veisph
 

@@ -74,10 +74,8 @@ namespace veisph
      *   PTT model itself can lose positive definiteness in compression.)
      * @param[in] alpha the Giesekus mobility; 0 < alpha <= 1/2.
      */
-    explicit ConstitutiveModel(const Type   type    = Type::newtonian,
-                               const double L2      = 100.0,
-                               const double epsilon = 0.25,
-                               const double alpha   = 0.1);
+    explicit ConstitutiveModel(const Type type = Type::newtonian, const double L2 = 100.0, const double epsilon = 0.25,
+                               const double alpha = 0.1);
 
     /** The model type. */
     Type

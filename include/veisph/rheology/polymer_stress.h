@@ -132,7 +132,7 @@ namespace veisph
     bool               shifting;
     double             morris_eta_h2;
     /** c_p = (1 - beta)/(Re Wi). */
-    double             polymer_coefficient;
+    double polymer_coefficient;
 
     /** The scene's fields (declare_fields()); its n_properties is read at each update. */
     const PropertyLayout *layout              = nullptr;
@@ -150,7 +150,7 @@ namespace veisph
     std::vector<Matrix2>          field_real, field_cand;
     std::vector<SymmetricMatrix2> field_shifted;
     /** The field copied to every candidate (the diffusion's images). */
-    std::vector<Matrix2>          field_images;
+    std::vector<Matrix2> field_images;
     /** dt kappa lap f of every owned particle ('Conformation diffusivity'). */
     std::vector<SymmetricMatrix2> field_diffusion;
   };

@@ -52,12 +52,12 @@ namespace veisph
   struct RheologyParameters
   {
     ConstitutiveModel       model;
-    double                  evss_alpha    = 0;
-    ConformationFormulation formulation   = ConformationFormulation::log;
-    MirrorStress            mirror_stress = MirrorStress::extrapolate;
+    double                  evss_alpha                  = 0;
+    ConformationFormulation formulation                 = ConformationFormulation::log;
+    MirrorStress            mirror_stress               = MirrorStress::extrapolate;
     bool                    ale_conformation_correction = false;
     /** kappa of + kappa lap Psi (or lap A) in the conformation equation. */
-    double                  conformation_diffusivity = 0;
+    double conformation_diffusivity = 0;
 
     /** Declare the rheology entries of subsection Physics. */
     static void

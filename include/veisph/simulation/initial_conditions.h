@@ -17,7 +17,7 @@ namespace veisph
   struct InitialConditions
   {
     /** (u; v) as expressions of x, y. */
-    std::string velocity     = "0; 0";
+    std::string velocity = "0; 0";
     /** Lattice points where this expression of x, y is > 0 are fluid. */
     std::string fluid_region = "1";
 

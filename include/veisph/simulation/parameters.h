@@ -39,7 +39,7 @@ namespace veisph
     TimeParameters           time;
     DiscretisationParameters discretisation;
     /** The flow entries of subsection Physics. */
-    PhysicsParameters        physics;
+    PhysicsParameters physics;
     /** The constitutive model's entries of subsection Physics. */
     RheologyParameters       rheology;
     InitialConditions        initial_conditions;

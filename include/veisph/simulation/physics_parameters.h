@@ -21,13 +21,13 @@ namespace veisph
    */
   struct PhysicsParameters
   {
-    double      viscosity_ratio   = 1.0;
-    double      prandtl_number    = 1.0;
-    double      rayleigh_number   = 1.0;
-    double      elasticity_number = 0.0;
+    double viscosity_ratio   = 1.0;
+    double prandtl_number    = 1.0;
+    double rayleigh_number   = 1.0;
+    double elasticity_number = 0.0;
     /** f = (f_x; f_y) as expressions of x, y, t. */
-    std::string body_force        = "0; 0";
-    bool        ale_correction    = true;
+    std::string body_force     = "0; 0";
+    bool        ale_correction = true;
 
     /** Re = sqrt(Ra/Pr). */
     double

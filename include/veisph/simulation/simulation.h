@@ -6,8 +6,8 @@
 
 #include <deal.II/base/mpi.h>
 
-#include <veisph/simulation/parameters.h>
 #include <veisph/core/types.h>
+#include <veisph/simulation/parameters.h>
 
 #include <memory>
 #include <string>

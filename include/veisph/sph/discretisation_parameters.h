@@ -24,14 +24,14 @@ namespace veisph
     Kernel::Type             kernel                 = Kernel::Type::quintic;
     operators::LaplacianType laplacian              = operators::LaplacianType::consistent;
     /** The PPE's Laplacian ('same' resolves to the viscous one when parsed). */
-    operators::LaplacianType pressure_laplacian     = operators::LaplacianType::morris;
-    double                   morris_regulariser     = 0.01;
-    unsigned int             cell_width_factor      = 0;
+    operators::LaplacianType pressure_laplacian        = operators::LaplacianType::morris;
+    double                   morris_regulariser        = 0.01;
+    unsigned int             cell_width_factor         = 0;
     bool                     wall_curvature_correction = true;
     /** 'Least-squares weight = kernel gradient': the consistent Laplacian's fit weighted by -V W'(r)/r. */
-    bool                     gradient_weight = false;
+    bool gradient_weight = false;
     /** Pair weights stored in single precision ('Pair weight precision = single'). */
-    bool                     single_precision_weights = false;
+    bool single_precision_weights = false;
 
     /** Declare the entries of subsection Discretisation. */
     static void

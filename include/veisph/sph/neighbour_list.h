@@ -5,9 +5,9 @@
 #define veisph_sph_neighbour_list_h
 
 #include <veisph/boundary/candidates.h>
+#include <veisph/core/types.h>
 #include <veisph/sph/kernel.h>
 #include <veisph/sph/pair_weights.h>
-#include <veisph/core/types.h>
 
 #include <cmath>
 #include <memory>
@@ -45,11 +45,11 @@ namespace veisph
   struct ConcentrationGradient
   {
     /** R. */
-    double               tensile_coefficient = 0;
+    double tensile_coefficient = 0;
     /** n; 4 is evaluated as (q^2)^2, others with std::pow. */
-    double               tensile_exponent = 4;
+    double tensile_exponent = 4;
     /** W_ref = W(dx). */
-    double               reference_value = 1;
+    double reference_value = 1;
     /** grad C of every owned particle (output). */
     std::vector<Vector2> value;
   };
@@ -121,11 +121,11 @@ namespace veisph
     std::vector<std::size_t>  start;
     std::vector<unsigned int> neighbour;
     /** V W'(|r|)/|r| of every pair. */
-    PairWeights               dW;
+    PairWeights dW;
     /** Bonet-Lok correction matrix of every owned particle. */
-    std::vector<Matrix2>      B;
+    std::vector<Matrix2> B;
     /** Laplacian weight of every pair (filled by operators::compute_corrections()). */
-    PairWeights               L;
+    PairWeights L;
 
   private:
     /** Bins of the search grid: a particle's neighbours lie within bin_reach bins in x and y. */
@@ -148,7 +148,7 @@ namespace veisph
     /** The candidate positions the list was built from. */
     const std::vector<Point2> *position = nullptr;
     /** The kernel the list was built with (a copy: it is small). */
-    std::unique_ptr<Kernel> kernel;
+    std::unique_ptr<Kernel>   kernel;
     std::vector<unsigned int> bin_of;
     std::vector<unsigned int> bin_start;
     std::vector<unsigned int> bin_entries;
