@@ -183,6 +183,10 @@ namespace veisph
     // the own weights (formed, or copied from stored ones) are written in the
     // diagonal's loop below: one pass over the pairs
     const bool form_own = stored_weights == nullptr;
+    // a copy the compiler keeps in registers: read through the reference,
+    // the weights' parameters are loaded again after every store of a
+    // weight (the store might alias them)
+    const operators::LaplacianWeights pair_weight = weights;
 
     d.local_row.resize(n);
     d.minus_sum.resize(n);
@@ -194,7 +198,7 @@ namespace veisph
         for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
           {
             if (form_own)
-              own_weights.set(k, weights(nl, i, k));
+              own_weights.set(k, pair_weight(nl, i, k));
             const double L = weight(k);
             sum -= L;
             if (candidates.source[nl.neighbour[k]] == i)

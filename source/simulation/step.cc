@@ -60,7 +60,6 @@ namespace veisph
   void
   Simulation::Implementation::move_and_sort(const double dt)
   {
-    TimerOutput::Scope scope(*timer, "sort and ghosts");
     const unsigned int np = layout.n_properties;
     // the start's acceleration f - grad p^n, which Verlet's positions use
     body_force->set_time(state.time);
@@ -68,43 +67,46 @@ namespace veisph
       const double *g = props + pressure_gradient_offset;
       return Vector2(body_force->value(x) - Vector2({g[0], g[1]}));
     };
-    // predicted positions r* = r^n + dt u^n (Verlet: + dt^2/2 (f - grad p^n))
-    std::vector<Point2> &x = real.position;
-    x.resize(real.n_local);
-    // the largest move in units of the background cell width: deal.II's
-    // sort drops a particle that lands beyond the neighbouring cells
-    // without a trace, so such a step must stop before it. (Half a cell:
-    // the handler placed the particle at the last step's r*, which the
-    // projection and the shifting moved a little since.)
-    const auto cell        = particles->cell_width();
-    double     cells_moved = 0;
-    for (unsigned int i = 0; i < real.n_local; ++i)
-      {
-        const double *props = &real.properties[std::size_t(i) * np];
-        const double *u     = props + velocity_offset;
-        Vector2       d     = dt * Vector2({u[0], u[1]});
-        if (start_weight != 0)
-          d += 0.5 * dt * dt * start_acceleration(x[i], props);
-        x[i] += d;
-        cells_moved = std::max(cells_moved, std::max(std::abs(d[0]) / cell[0], std::abs(d[1]) / cell[1]));
-      }
-    cells_moved = Utilities::MPI::max(cells_moved, communicator);
-    if (!(cells_moved < 0.5))
-      {
-        std::ostringstream message;
-        message << "A particle would move " << cells_moved << " background cells (width " << cell[0] << " x " << cell[1]
-                << "; at most 0.5 are allowed) in step " << state.step + 1 << ", t = " << state.time + dt
-                << " (dt = " << dt
-                << "): the time step is too long for the particle speeds (subsection Time: 'CFL coefficient', "
-                   "'Viscous coefficient', 'Maximum time step').";
-        throw RunFailure(message.str());
-      }
-    reflect_escapees(*geometry, kernel.support_radius(), real.n_local, x);
-    real.properties.resize(std::size_t(real.n_local) * np);
-    particles->scatter(x, real.properties);
-    particles->sort();
-    particles->gather(real);
-
+    {
+      TimerOutput::Scope scope(*timer, "sort and ghosts");
+      // predicted positions r* = r^n + dt u^n (Verlet: + dt^2/2 (f - grad p^n))
+      std::vector<Point2> &x = real.position;
+      x.resize(real.n_local);
+      // the largest move in units of the background cell width: deal.II's
+      // sort drops a particle that lands beyond the neighbouring cells
+      // without a trace, so such a step must stop before it. (Half a cell:
+      // the handler placed the particle at the last step's r*, which the
+      // projection and the shifting moved a little since.)
+      const auto cell        = particles->cell_width();
+      double     cells_moved = 0;
+      for (unsigned int i = 0; i < real.n_local; ++i)
+        {
+          const double *props = &real.properties[std::size_t(i) * np];
+          const double *u     = props + velocity_offset;
+          Vector2       d     = dt * Vector2({u[0], u[1]});
+          if (start_weight != 0)
+            d += 0.5 * dt * dt * start_acceleration(x[i], props);
+          x[i] += d;
+          cells_moved = std::max(cells_moved, std::max(std::abs(d[0]) / cell[0], std::abs(d[1]) / cell[1]));
+        }
+      cells_moved = Utilities::MPI::max(cells_moved, communicator);
+      if (!(cells_moved < 0.5))
+        {
+          std::ostringstream message;
+          message << "A particle would move " << cells_moved << " background cells (width " << cell[0] << " x "
+                  << cell[1] << "; at most 0.5 are allowed) in step " << state.step + 1 << ", t = " << state.time + dt
+                  << " (dt = " << dt
+                  << "): the time step is too long for the particle speeds (subsection Time: 'CFL coefficient', "
+                     "'Viscous coefficient', 'Maximum time step').";
+          throw RunFailure(message.str());
+        }
+      reflect_escapees(*geometry, kernel.support_radius(), real.n_local, x);
+      real.properties.resize(std::size_t(real.n_local) * np);
+      particles->scatter(x, real.properties);
+      particles->sort();
+      particles->gather(real);
+    }
+    // (not in a timer section: the recovery of the start state costs a copy)
     // u^n of the real particles; r^n = r* - dt u^n of the owned ones
     const unsigned int n_local = real.n_local;
     const unsigned int n_real  = real.size();

@@ -76,35 +76,6 @@ namespace veisph
 
     namespace
     {
-      /** What one compute_corrections() call forms. */
-      struct CorrectionOptions
-      {
-        /** Applied to a field (no weights stored). */
-        bool fused;
-        bool consistent;
-        /** Also the gradient of the field. */
-        bool with_gradient;
-        /** The least-squares weights -V W'(r)/r instead of W(r). */
-        bool   gradient_weight;
-        double eta_h2;
-        double inv_h;
-      };
-
-      /** The sums of one particle's pass over its pairs. */
-      struct PairSums
-      {
-        /** M = -sum G (x) r of the Bonet-Lok correction. */
-        double m00 = 0, m01 = 0, m10 = 0, m11 = 0;
-        /** The weighted least-squares matrix (lower triangle) of the consistent Laplacian. */
-        double M[5][5] = {};
-        /** sum w d (x) du of the consistent Laplacian applied to the field. */
-        double moments[5][2] = {};
-        /** sum du (x) G of the field's gradient. */
-        Matrix2 H;
-        /** The Morris Laplacian of the field. */
-        Vector2 morris_sum;
-      };
-
       /**
        * Storage for the weights: released when they are applied to a field
        * (8 bytes per pair saved), otherwise grown to the pair count plus a
@@ -133,94 +104,18 @@ namespace veisph
           nl.L.resize(nl.n_pairs());
       }
 
-      /**
-       * The pass over the pairs [b, e) of particle @p i. Bonet-Lok:
-       * M = -sum G (x) r ; B = M^{-1}. In the same pass, for the consistent
-       * Laplacian, the weighted least-squares matrix in scaled offsets
-       * z = (x_j - x_i)/h: phi_j - phi_i ~ d . theta,
-       * d = (zx, zy, zx^2/2, zx zy, zy^2/2), weights w (kept in L until the
-       * Laplacian weights replace them). Applied to a field (fused),
-       * everything is formed in this one pass: with L_k = w_k (s . d_k)/h^2
-       * and s = M^{-1} (0, 0, 1, 0, 1),
-       * sum_k L_k du_k = s . (sum_k w_k d_k du_k)/h^2, so only the moments
-       * b = sum_k w_k d_k (x) du_k are summed; and the velocity gradient
-       * sum_k du_k (x) B G_k = H B^T with H = sum_k du_k (x) G_k.
-       */
-      inline void
-      sum_pairs(const NeighbourList &nl, const unsigned int i, const std::size_t b, const std::size_t e, double *L,
-                const std::vector<Vector2> *field, const Vector2 &fi, const CorrectionOptions &o, PairSums &sums)
-      {
-        // the least-squares weights W(r) first, in a loop of their own: the
-        // kernel call would make the accumulators below spill around it
-        if (o.consistent && !o.gradient_weight)
-          for (std::size_t k = b; k < e; ++k)
-            L[k] = nl.kernel_value(nl.offset(i, k));
-        double  m00 = 0, m01 = 0, m10 = 0, m11 = 0;
-        double  M[5][5]       = {};
-        double  moments[5][2] = {};
-        Matrix2 H;
-        Vector2 morris_sum;
-        for (std::size_t k = b; k < e; ++k)
-          {
-            const Vector2 r = nl.offset(i, k);
-            const Vector2 G = nl.dW[k] * r;
-            m00 -= G[0] * r[0];
-            m01 -= G[0] * r[1];
-            m10 -= G[1] * r[0];
-            m11 -= G[1] * r[1];
-            const Vector2 du = o.fused ? Vector2((*field)[nl.neighbour[k]] - fi) : Vector2();
-            if (o.with_gradient)
-              add_outer_product(H, du, G);
-            if (o.consistent)
-              {
-                const double zx = -r[0] * o.inv_h, zy = -r[1] * o.inv_h;
-                const double d[5] = {zx, zy, 0.5 * zx * zx, zx * zy, 0.5 * zy * zy};
-                // (dW = V W'(r)/r <= 0 is stored; W(r) is evaluated again)
-                const double w = o.gradient_weight ? -double(nl.dW[k]) : L[k];
-                if (!o.fused)
-                  L[k] = w;
-                for (unsigned int p = 0; p < 5; ++p)
-                  {
-                    const double wd = w * d[p];
-                    for (unsigned int q = 0; q <= p; ++q)
-                      M[p][q] += wd * d[q];
-                    if (o.fused)
-                      {
-                        moments[p][0] += wd * du[0];
-                        moments[p][1] += wd * du[1];
-                      }
-                  }
-              }
-            else if (o.fused)
-              morris_sum += morris_weight(nl, i, k, o.eta_h2) * du;
-          }
-        sums.m00 = m00;
-        sums.m01 = m01;
-        sums.m10 = m10;
-        sums.m11 = m11;
-        for (unsigned int p = 0; p < 5; ++p)
-          {
-            for (unsigned int q = 0; q < 5; ++q)
-              sums.M[p][q] = M[p][q];
-            sums.moments[p][0] = moments[p][0];
-            sums.moments[p][1] = moments[p][1];
-          }
-        sums.H          = H;
-        sums.morris_sum = morris_sum;
-      }
-
-      /** B = M^{-1} of the Bonet-Lok sums, the identity if M is singular. */
+      /** B = M^{-1} of the Bonet-Lok moments M = [[m00, m01], [m10, m11]], the identity if M is singular. */
       inline Matrix2
-      invert_bonet_lok(const PairSums &sums)
+      invert_bonet_lok(const double m00, const double m01, const double m10, const double m11)
       {
-        const double det = sums.m00 * sums.m11 - sums.m01 * sums.m10;
+        const double det = m00 * m11 - m01 * m10;
         Matrix2      B;
         if (std::abs(det) > 1e-12)
           {
-            B[0][0] = sums.m11 / det;
-            B[0][1] = -sums.m01 / det;
-            B[1][0] = -sums.m10 / det;
-            B[1][1] = sums.m00 / det;
+            B[0][0] = m11 / det;
+            B[0][1] = -m01 / det;
+            B[1][0] = -m10 / det;
+            B[1][1] = m00 / det;
           }
         else
           B = identity_matrix();
@@ -228,34 +123,36 @@ namespace veisph
       }
 
       /**
-       * The consistent Laplacian of particle @p i from its sums: the weights
-       * L[k] of its pairs [b, e), or (fused) the Laplacian @p lap of the
-       * field. Returns false if the least-squares matrix is singular (a
-       * degenerate neighbourhood).
+       * The consistent Laplacian of particle @p i from its least-squares
+       * matrix @p M (lower triangle) and, applied to a field, its moments:
+       * the weights L[k] of its pairs [b, e), or (@p fused) the Laplacian
+       * @p lap of the field. Returns false if M is singular (a degenerate
+       * neighbourhood).
        */
       inline bool
       consistent_laplacian(const NeighbourList &nl, const unsigned int i, const std::size_t b, const std::size_t e,
-                           PairSums &sums, const CorrectionOptions &o, double *L, Vector2 &lap)
+                           double M[5][5], const double moments[5][2], const bool fused, const double inv_h, double *L,
+                           Vector2 &lap)
       {
         for (unsigned int p = 0; p < 5; ++p)
           for (unsigned int q = p + 1; q < 5; ++q)
-            sums.M[p][q] = sums.M[q][p];
+            M[p][q] = M[q][p];
         const double sel[5] = {0, 0, 1, 0, 1};
         double       s[5];
-        if (!solve_spd5(sums.M, sel, s))
+        if (!solve_spd5(M, sel, s))
           return false;
-        const double scale = o.inv_h * o.inv_h;
-        if (o.fused)
+        const double scale = inv_h * inv_h;
+        if (fused)
           for (unsigned int p = 0; p < 5; ++p)
             {
-              lap[0] += scale * s[p] * sums.moments[p][0];
-              lap[1] += scale * s[p] * sums.moments[p][1];
+              lap[0] += scale * s[p] * moments[p][0];
+              lap[1] += scale * s[p] * moments[p][1];
             }
         else
           for (std::size_t k = b; k < e; ++k)
             {
               const Vector2 r  = nl.offset(i, k);
-              const double  zx = -r[0] * o.inv_h, zy = -r[1] * o.inv_h;
+              const double  zx = -r[0] * inv_h, zy = -r[1] * inv_h;
               const double  dots = s[0] * zx + s[1] * zy + s[2] * 0.5 * zx * zx + s[3] * zx * zy + s[4] * 0.5 * zy * zy;
               L[k]               = scale * L[k] * dots;
             }
@@ -281,43 +178,93 @@ namespace veisph
         longest = std::max(longest, nl.start[i + 1] - nl.start[i]);
       std::vector<double> scratch(longest);
       prepare_weight_storage(nl, fused, laplacian_of_field, gradient_of_field);
-      const CorrectionOptions o{fused,
-                                laplacian == LaplacianType::consistent,
-                                fused && gradient_of_field != nullptr,
-                                gradient_weight,
-                                morris_regulariser * h * h,
-                                1.0 / h};
-      unsigned int            n_fallback = 0;
+      unsigned int n_fallback    = 0;
+      const double eta_h2        = morris_regulariser * h * h;
+      const double inv_h         = 1.0 / h;
+      const bool   consistent    = laplacian == LaplacianType::consistent;
+      const bool   with_gradient = fused && gradient_of_field != nullptr;
       for (unsigned int i = 0; i < n; ++i)
         {
           const std::size_t b = nl.start[i], e = nl.start[i + 1];
-          double           *L  = scratch.data() - b; // L[k] for k in [b, e)
-          const Vector2     fi = fused ? (*field)[i] : Vector2();
-          PairSums          sums;
-          sum_pairs(nl, i, b, e, L, field, fi, o, sums);
-          const Matrix2 B    = invert_bonet_lok(sums);
+          double           *L = scratch.data() - b; // L[k] for k in [b, e)
+          // Bonet-Lok: M = -sum G (x) r ; B = M^{-1}. In the same pass, for
+          // the consistent Laplacian, the weighted least-squares matrix in
+          // scaled offsets z = (x_j - x_i)/h: phi_j - phi_i ~ d . theta,
+          // d = (zx, zy, zx^2/2, zx zy, zy^2/2), weights w (kept in L until
+          // the Laplacian weights replace them). Applied to a field (fused),
+          // everything is formed in this one pass over the pairs: with
+          // L_k = w_k (s . d_k)/h^2 and s = M^{-1} (0, 0, 1, 0, 1),
+          // sum_k L_k du_k = s . (sum_k w_k d_k du_k)/h^2, so only the
+          // moments b = sum_k w_k d_k (x) du_k are summed; and the velocity
+          // gradient sum_k du_k (x) B G_k = H B^T with H = sum_k du_k (x) G_k.
+          double        m00 = 0, m01 = 0, m10 = 0, m11 = 0;
+          double        M[5][5]       = {};
+          double        moments[5][2] = {};
+          Matrix2       H;
+          Vector2       morris_sum;
+          const Vector2 fi = fused ? (*field)[i] : Vector2();
+          // the least-squares weights W(r) first, in a loop of their own: the
+          // kernel call would make the accumulators below spill around it
+          if (consistent && !gradient_weight)
+            for (std::size_t k = b; k < e; ++k)
+              L[k] = nl.kernel_value(nl.offset(i, k));
+          for (std::size_t k = b; k < e; ++k)
+            {
+              const Vector2 r = nl.offset(i, k);
+              const Vector2 G = nl.dW[k] * r;
+              m00 -= G[0] * r[0];
+              m01 -= G[0] * r[1];
+              m10 -= G[1] * r[0];
+              m11 -= G[1] * r[1];
+              const Vector2 du = fused ? Vector2((*field)[nl.neighbour[k]] - fi) : Vector2();
+              if (with_gradient)
+                add_outer_product(H, du, G);
+              if (consistent)
+                {
+                  const double zx = -r[0] * inv_h, zy = -r[1] * inv_h;
+                  const double d[5] = {zx, zy, 0.5 * zx * zx, zx * zy, 0.5 * zy * zy};
+                  // (dW = V W'(r)/r <= 0 is stored; W(r) is evaluated again)
+                  const double w = gradient_weight ? -double(nl.dW[k]) : L[k];
+                  if (!fused)
+                    L[k] = w;
+                  for (unsigned int p = 0; p < 5; ++p)
+                    {
+                      const double wd = w * d[p];
+                      for (unsigned int q = 0; q <= p; ++q)
+                        M[p][q] += wd * d[q];
+                      if (fused)
+                        {
+                          moments[p][0] += wd * du[0];
+                          moments[p][1] += wd * du[1];
+                        }
+                    }
+                }
+              else if (fused)
+                morris_sum += morris_weight(nl, i, k, eta_h2) * du;
+            }
+          const Matrix2 B    = invert_bonet_lok(m00, m01, m10, m11);
           nl.B[i]            = B;
-          bool    use_morris = !o.consistent;
+          bool    use_morris = !consistent;
           Vector2 lap;
-          if (o.consistent && !consistent_laplacian(nl, i, b, e, sums, o, L, lap))
+          if (consistent && !consistent_laplacian(nl, i, b, e, M, moments, fused, inv_h, L, lap))
             {
               // degenerate neighbourhood: the Morris form
               use_morris = true;
               ++n_fallback;
               if (fused)
                 for (std::size_t k = b; k < e; ++k)
-                  sums.morris_sum += morris_weight(nl, i, k, o.eta_h2) * ((*field)[nl.neighbour[k]] - fi);
+                  morris_sum += morris_weight(nl, i, k, eta_h2) * ((*field)[nl.neighbour[k]] - fi);
             }
           if (fused)
             {
-              (*laplacian_of_field)[i] = use_morris ? sums.morris_sum : lap;
-              if (o.with_gradient)
+              (*laplacian_of_field)[i] = use_morris ? morris_sum : lap;
+              if (with_gradient)
                 {
                   // g_ac = sum_e H_ae B_ce
                   Matrix2 g;
                   for (unsigned int a = 0; a < dim; ++a)
                     for (unsigned int c = 0; c < dim; ++c)
-                      g[a][c] = sums.H[a][0] * B[c][0] + sums.H[a][1] * B[c][1];
+                      g[a][c] = H[a][0] * B[c][0] + H[a][1] * B[c][1];
                   (*gradient_of_field)[i] = g;
                 }
             }
@@ -325,7 +272,7 @@ namespace veisph
             {
               if (use_morris)
                 for (std::size_t k = b; k < e; ++k)
-                  L[k] = morris_weight(nl, i, k, o.eta_h2);
+                  L[k] = morris_weight(nl, i, k, eta_h2);
               for (std::size_t k = b; k < e; ++k)
                 nl.L.set(k, L[k]);
             }
