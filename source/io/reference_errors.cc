@@ -3,9 +3,9 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <veisph/core/physics_parameters.h>
 #include <veisph/io/analytic.h>
 #include <veisph/io/reference_errors.h>
-#include <veisph/simulation/physics_parameters.h>
 
 #include <cmath>
 #include <filesystem>

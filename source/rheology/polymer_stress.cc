@@ -3,11 +3,11 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <veisph/core/physics_parameters.h>
 #include <veisph/core/run_failure.h>
 #include <veisph/particles/particle_system.h>
 #include <veisph/rheology/conformation.h>
 #include <veisph/rheology/polymer_stress.h>
-#include <veisph/simulation/physics_parameters.h>
 #include <veisph/sph/operators.h>
 
 #include <cmath>

@@ -4,8 +4,8 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <veisph/core/input_error.h>
+#include <veisph/core/physics_parameters.h>
 #include <veisph/rheology/rheology_parameters.h>
-#include <veisph/simulation/physics_parameters.h>
 
 namespace veisph
 {

@@ -4,3 +4,7 @@
 ADD_TEST(NAME repository/standalone
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_standalone.sh ${CMAKE_SOURCE_DIR})
 SET_TESTS_PROPERTIES(repository/standalone PROPERTIES LABELS "repository")
+# The parts of the source include each other in one direction only (doc/design.md).
+ADD_TEST(NAME repository/layering
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${CMAKE_SOURCE_DIR})
+SET_TESTS_PROPERTIES(repository/layering PROPERTIES LABELS "repository")

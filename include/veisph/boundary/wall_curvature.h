@@ -6,7 +6,7 @@
 
 #include <veisph/boundary/body_force.h>
 #include <veisph/boundary/candidates.h>
-#include <veisph/particles/real_particles.h>
+#include <veisph/core/real_particles.h>
 
 namespace veisph
 {

@@ -8,8 +8,8 @@
 #include <deal.II/base/mpi.h>
 
 #include <veisph/boundary/geometry.h>
+#include <veisph/core/real_particles.h>
 #include <veisph/io/output_parameters.h>
-#include <veisph/particles/real_particles.h>
 
 #include <cstdint>
 #include <fstream>

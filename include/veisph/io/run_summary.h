@@ -6,8 +6,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <veisph/core/real_particles.h>
 #include <veisph/particles/property_layout.h>
-#include <veisph/particles/real_particles.h>
 
 #include <cstdint>
 #include <string>

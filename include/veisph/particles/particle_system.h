@@ -7,10 +7,10 @@
 #include <deal.II/base/mpi.h>
 
 #include <veisph/boundary/geometry.h>
+#include <veisph/core/real_particles.h>
 #include <veisph/core/types.h>
 #include <veisph/particles/particle_snapshot.h>
 #include <veisph/particles/property_layout.h>
-#include <veisph/particles/real_particles.h>
 
 #include <array>
 #include <cstdint>

@@ -7,9 +7,9 @@
 #include <deal.II/base/mpi.h>
 
 #include <veisph/boundary/candidates.h>
+#include <veisph/core/real_particles.h>
 #include <veisph/core/types.h>
 #include <veisph/particles/property_layout.h>
-#include <veisph/particles/real_particles.h>
 #include <veisph/rheology/constitutive_model.h>
 #include <veisph/rheology/rheology_parameters.h>
 #include <veisph/sph/neighbour_list.h>

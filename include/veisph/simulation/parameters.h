@@ -5,13 +5,13 @@
 #define veisph_simulation_parameters_h
 
 #include <veisph/boundary/geometry_parameters.h>
+#include <veisph/core/physics_parameters.h>
 #include <veisph/io/checkpoint_parameters.h>
 #include <veisph/io/output_parameters.h>
 #include <veisph/particles/parallel_parameters.h>
 #include <veisph/pressure/pressure_solver_parameters.h>
 #include <veisph/rheology/rheology_parameters.h>
 #include <veisph/simulation/initial_conditions.h>
-#include <veisph/simulation/physics_parameters.h>
 #include <veisph/simulation/shifting_parameters.h>
 #include <veisph/simulation/time_parameters.h>
 #include <veisph/sph/discretisation_parameters.h>

@@ -7,7 +7,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <veisph/boundary/body_force.h>
-#include <veisph/particles/real_particles.h>
+#include <veisph/core/real_particles.h>
 #include <veisph/simulation/time_parameters.h>
 
 namespace veisph

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // Copyright (C) 2026 the veisph authors
 
-#ifndef veisph_simulation_physics_parameters_h
-#define veisph_simulation_physics_parameters_h
+#ifndef veisph_core_physics_parameters_h
+#define veisph_core_physics_parameters_h
 
 #include <string>
 

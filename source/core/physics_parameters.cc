@@ -5,7 +5,7 @@
 
 #include <veisph/core/expression.h>
 #include <veisph/core/input_error.h>
-#include <veisph/simulation/physics_parameters.h>
+#include <veisph/core/physics_parameters.h>
 
 #include <cmath>
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // Copyright (C) 2026 the veisph authors
 
-#ifndef veisph_particles_real_particles_h
-#define veisph_particles_real_particles_h
+#ifndef veisph_core_real_particles_h
+#define veisph_core_real_particles_h
 
 #include <veisph/core/types.h>
 
