@@ -157,7 +157,7 @@ namespace
         particles.gather(real);
       }
 
-    // the library's neighbour lists, built as in Simulation::advance()
+    // the library's neighbour lists, built as in Simulation::Implementation::advance() (phases 3 and 4)
     CandidateSet candidates;
     candidates.reset(real.position, real.id, real.n_local);
     mirrors::add_mirrors(

@@ -47,7 +47,7 @@ namespace veisph
 
 
   void
-  Checkpointer::write(Run &run, const double wall_seconds, const double clock_seconds, const ConditionalOStream &pcout)
+  Checkpointer::write(Run &run, const Timer &wall_clock, const ConditionalOStream &pcout)
   {
     const RunState   &s          = run.state;
     const std::string final_name = checkpoint::directory_name(directory, s.step);
@@ -72,7 +72,7 @@ namespace veisph
         state.next_output_time     = s.next_output_time;
         state.max_linf_error       = run.errors.max_linf_error;
         state.n_structure_rebuilds = s.n_structure_rebuilds;
-        state.wall_seconds         = wall_seconds;
+        state.wall_seconds         = s.wall_offset + wall_clock.wall_time();
         state.statistics_bytes     = run.statistics.bytes();
         state.errors_bytes         = run.errors.bytes();
         state.n_particles          = run.particles.n_global_particles();
@@ -89,7 +89,7 @@ namespace veisph
       }
     MPI_Barrier(communicator);
     last_checkpoint_step = s.step;
-    last_checkpoint_wall = clock_seconds;
+    last_checkpoint_wall = wall_clock.wall_time();
     if (!test_mode)
       pcout << "checkpoint written: " << final_name << std::endl;
   }

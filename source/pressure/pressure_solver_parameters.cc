@@ -25,6 +25,14 @@ namespace veisph
 
 
 
+  namespace
+  {
+    /** 'Operator': "matrix-free" (true) or "matrix" (false). */
+    const Selection<bool> matrix_free_names{{"matrix-free", true}, {"matrix", false}};
+  } // namespace
+
+
+
   void
   PressureSolverParameters::declare(ParameterHandler &prm)
   {
@@ -43,11 +51,11 @@ namespace veisph
       prm.declare_entry("Preconditioner", "jacobi", Patterns::Selection(preconditioner_names.pattern()),
                         "Preconditioner of the Krylov solver: point Jacobi (the reference's choice) or Trilinos ML "
                         "algebraic multigrid.");
-      prm.declare_entry("Operator", "matrix-free", Patterns::Selection("matrix-free|matrix"),
+      prm.declare_entry("Operator", "matrix-free", Patterns::Selection(matrix_free_names.pattern()),
                         "How the Krylov solver applies the PPE operator: straight from the neighbour list "
                         "('matrix-free', no sparse matrix with Jacobi) or as an assembled Trilinos sparse matrix "
                         "('matrix'). AMG always assembles the matrix for its hierarchy.");
-      prm.declare_entry("Operator precision", "double", Patterns::Selection("double|single"),
+      prm.declare_entry("Operator precision", "double", Patterns::Selection(single_precision_names.pattern()),
                         "Storage of the matrix-free operator's pair weights: 'single' keeps a float copy for the "
                         "PPE only (vectors, sums and the diagonal stay double; the diagonal is the negated sum of "
                         "the rounded weights, so the constant null space is kept). The product streams 8 instead "
@@ -83,10 +91,10 @@ namespace veisph
     initial_guess             = initial_guess_names.parse(prm.get("Initial guess"));
     on_failure                = on_non_convergence_names.parse(prm.get("On non-convergence"));
     preconditioner            = preconditioner_names.parse(prm.get("Preconditioner"));
-    matrix_free               = prm.get("Operator") == "matrix-free";
+    matrix_free               = matrix_free_names.parse(prm.get("Operator"));
     null_space                = null_space_names.parse(prm.get("Null space"));
     method                    = krylov_method_names.parse(prm.get("Method"));
-    single_precision_operator = prm.get("Operator precision") == "single";
+    single_precision_operator = single_precision_names.parse(prm.get("Operator precision"));
     prm.leave_subsection();
     if (single_precision_operator && !matrix_free)
       input_error(source, "Pressure solver", "Operator precision",

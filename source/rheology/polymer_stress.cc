@@ -51,6 +51,15 @@ namespace veisph
 
 
 
+  void
+  PolymerStress::declare_statistics(StatisticsTable &statistics) const
+  {
+    statistics.add_column("max_trace", 8, [this]() { return trace_max; });
+    statistics.add_column("min_eigenvalue", 8, [this]() { return eigenvalue_min; });
+  }
+
+
+
   double
   PolymerStress::solvent_viscosity() const
   {

@@ -209,10 +209,7 @@ namespace veisph
     statistics.add_integer_column("mirrors", [this]() { return n_mirrors; });
     statistics.add_column("wall_seconds", 6, [this]() { return row_wall; });
     if (polymer)
-      {
-        statistics.add_column("max_trace", 8, [this]() { return polymer->max_trace(); });
-        statistics.add_column("min_eigenvalue", 8, [this]() { return polymer->min_eigenvalue(); });
-      }
+      polymer->declare_statistics(statistics);
   }
 
 
@@ -295,7 +292,7 @@ namespace veisph
   {
     TimerOutput::Scope scope(*timer, "checkpoint");
     Checkpointer::Run  run = checkpoint_run();
-    checkpointer.write(run, wall_time(), wall_clock.wall_time(), pcout);
+    checkpointer.write(run, wall_clock, pcout);
   }
 
 

@@ -11,6 +11,14 @@ namespace veisph
   using dealii::ParameterHandler;
   namespace Patterns = dealii::Patterns;
 
+  namespace
+  {
+    /** 'Least-squares weight': "kernel" (false) or "kernel gradient" (true). */
+    const Selection<bool> gradient_weight_names{{"kernel", false}, {"kernel gradient", true}};
+  } // namespace
+
+
+
   void
   DiscretisationParameters::declare(ParameterHandler &prm)
   {
@@ -30,7 +38,7 @@ namespace veisph
                         "Discrete Laplacian of the pressure Poisson equation: 'morris' (symmetric, keeps the "
                         "projection energy-stable), 'consistent', or 'same' as the viscous 'Laplacian'.");
       prm.declare_entry(
-        "Least-squares weight", "kernel", Patterns::Selection("kernel|kernel gradient"),
+        "Least-squares weight", "kernel", Patterns::Selection(gradient_weight_names.pattern()),
         "Weights of the consistent Laplacian's least-squares fit: 'kernel', W(r), or 'kernel "
         "gradient', -V W'(r)/r, which the pairs store already, so that no kernel is evaluated "
         "again (Oldroyd-B channel at dx = 1/30: corrections 1.01 -> 0.65 us per particle-step; "
@@ -43,7 +51,7 @@ namespace veisph
                         "Give wall mirrors the quadratic extension of the tangential velocity, with the wall "
                         "curvature nu u_nn = dp/dt - f_t from the no-slip momentum balance, instead of the plain odd "
                         "reflection u_m = 2 U_w - u (the reference's, which implies zero curvature at the wall).");
-      prm.declare_entry("Pair weight precision", "double", Patterns::Selection("double|single"),
+      prm.declare_entry("Pair weight precision", "double", Patterns::Selection(single_precision_names.pattern()),
                         "Storage of the per-pair kernel and Laplacian weights (formed and summed in double "
                         "either way): 'single' stores 12 instead of 20 bytes per neighbour pair (about 350-550 "
                         "bytes per particle less). A step changes at the 1e-7 level, long runs from a lattice "
@@ -69,10 +77,10 @@ namespace veisph
     const std::string pressure = prm.get("Pressure Laplacian");
     pressure_laplacian         = pressure == "same" ? laplacian : operators::laplacian_names.parse(pressure);
     morris_regulariser         = prm.get_double("Morris regulariser");
-    gradient_weight            = prm.get("Least-squares weight") == "kernel gradient";
+    gradient_weight            = gradient_weight_names.parse(prm.get("Least-squares weight"));
     cell_width_factor          = prm.get_integer("Cell width factor");
     wall_curvature_correction  = prm.get_bool("Wall curvature correction");
-    single_precision_weights   = prm.get("Pair weight precision") == "single";
+    single_precision_weights   = single_precision_names.parse(prm.get("Pair weight precision"));
     prm.leave_subsection();
     require_positive(particle_spacing, source, "Discretisation", "Particle spacing");
     if (pressure_laplacian == operators::LaplacianType::consistent && laplacian != operators::LaplacianType::consistent)

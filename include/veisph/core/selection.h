@@ -64,6 +64,9 @@ namespace veisph
   private:
     std::vector<std::pair<std::string, Enum>> choices;
   };
+
+  /** "double" (false) or "single" (true): the storage precision of weights. */
+  inline const Selection<bool> single_precision_names{{"double", false}, {"single", true}};
 } // namespace veisph
 
 #endif

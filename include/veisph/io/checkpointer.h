@@ -6,6 +6,7 @@
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
 
 #include <veisph/core/run_state.h>
 #include <veisph/io/checkpoint_parameters.h>
@@ -57,12 +58,14 @@ namespace veisph
     due(const unsigned int step, const double clock_seconds) const;
 
     /**
-     * Write the checkpoint of @p run as it is now; @p wall_seconds is the
-     * run's wall time (resumes included), @p clock_seconds its wall clock.
-     * Collective.
+     * Write the checkpoint of @p run as it is now. @p wall_clock is the
+     * run's clock: the checkpoint records the run's wall time (resumes
+     * included, state.wall_offset + the clock) when it has saved the
+     * particles, and the interval of 'Interval minutes' counts from the end
+     * of the write. Collective.
      */
     void
-    write(Run &run, const double wall_seconds, const double clock_seconds, const dealii::ConditionalOStream &pcout);
+    write(Run &run, const dealii::Timer &wall_clock, const dealii::ConditionalOStream &pcout);
 
     /**
      * Resume @p run from the checkpoint at @p path (a checkpoint or an

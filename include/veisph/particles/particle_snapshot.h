@@ -15,8 +15,8 @@ namespace veisph
    * Where the locally owned particles were at the start of a step (cell,
    * id, position), to return to after a failed step. It holds no
    * properties: a step must leave the particle handler's properties as
-   * they were until its last check that may fail (Simulation::advance()
-   * scatters the new ones after them), and particles lost meanwhile keep
+   * they were until its last check that may fail (Simulation::Implementation::advance()
+   * scatters the new ones in its last phase, after them), and particles lost meanwhile keep
    * theirs in the ParticleSystem. 24 bytes per particle.
    */
   struct ParticleSnapshot

@@ -9,6 +9,7 @@
 #include <veisph/boundary/candidates.h>
 #include <veisph/core/real_particles.h>
 #include <veisph/core/types.h>
+#include <veisph/io/statistics_table.h>
 #include <veisph/particles/property_layout.h>
 #include <veisph/rheology/constitutive_model.h>
 #include <veisph/rheology/rheology_parameters.h>
@@ -60,6 +61,10 @@ namespace veisph
      */
     void
     declare_fields(PropertyLayout &layout);
+
+    /** Declare the columns of statistics.csv that it fills: max_trace and min_eigenvalue of A. */
+    void
+    declare_statistics(StatisticsTable &statistics) const;
 
     /** The predictor's viscosity (beta + alpha_evss)/Re. */
     double
