@@ -7,6 +7,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <veisph/core/parameter_manual.h>
 #include <veisph/core/run_failure.h>
 #include <veisph/simulation/parameters.h>
 #include <veisph/simulation/simulation.h>
@@ -26,8 +27,10 @@ file, runs a small embedded Newtonian Poiseuille case.
 
 Options:
   --help                 print this message and exit
-  --print-parameters     print every parameter with its default, pattern and
-                         documentation in .prm syntax and exit
+  --print-parameters     print every parameter with its default, what is allowed
+                         and its documentation, as a case file, and exit
+  --print-parameters=markdown
+                         the same as Markdown (doc/parameters.md)
   --set "Sub/Entry=val"  override an entry after reading the file (repeatable;
                          nested subsections as "A/B/Entry=val")
   --resume DIR           continue from a checkpoint: DIR is a checkpoint
@@ -81,8 +84,10 @@ namespace
   /** What the command line asks for. */
   struct CommandLine
   {
-    bool                     help             = false;
-    bool                     print_parameters = false;
+    bool help             = false;
+    bool print_parameters = false;
+    /** --print-parameters=markdown: the manual as Markdown (doc/parameters.md). */
+    bool                     markdown = false;
     std::string              file;
     std::vector<std::string> overrides;
   };
@@ -99,6 +104,11 @@ namespace
           line.help = true;
         else if (arg == "--print-parameters")
           line.print_parameters = true;
+        else if (arg == "--print-parameters=markdown")
+          {
+            line.print_parameters = true;
+            line.markdown         = true;
+          }
         else if (arg == "--set")
           {
             AssertThrow(a + 1 < argc, ExcMessage("Invalid input: --set needs an argument \"Subsection/Entry=value\""));
@@ -196,7 +206,8 @@ main(int argc, char **argv)
       if (line.print_parameters)
         {
           if (rank == 0)
-            prm.print_parameters(std::cout, ParameterHandler::PRM);
+            veisph::print_manual(prm, std::cout,
+                                 line.markdown ? veisph::ManualFormat::markdown : veisph::ManualFormat::prm);
           return 0;
         }
       std::string original, source;

@@ -8,3 +8,7 @@ SET_TESTS_PROPERTIES(repository/standalone PROPERTIES LABELS "repository")
 ADD_TEST(NAME repository/layering
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${CMAKE_SOURCE_DIR})
 SET_TESTS_PROPERTIES(repository/layering PROPERTIES LABELS "repository")
+# doc/parameters.md is in sync with the declarations, and --print-parameters is a valid case file.
+ADD_TEST(NAME repository/parameters_doc
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_parameters_doc.sh $<TARGET_FILE:veisph> ${CMAKE_SOURCE_DIR})
+SET_TESTS_PROPERTIES(repository/parameters_doc PROPERTIES LABELS "repository")
