@@ -7,12 +7,15 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <veisph/core/case_input.h>
+#include <veisph/core/input_error.h>
 #include <veisph/core/parameter_manual.h>
 #include <veisph/core/run_failure.h>
 #include <veisph/simulation/parameters.h>
 #include <veisph/simulation/simulation.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -49,32 +52,6 @@ Exit codes: 0 success; 1 invalid input (nothing was run); 3 the run failed
 failed verification): the last good state was written as output and as a
 checkpoint; 2 any other error (all ranks are ended).
 )";
-
-  void
-  apply_override(dealii::ParameterHandler &prm, const std::string &setting)
-  {
-    const auto eq = setting.find('=');
-    AssertThrow(eq != std::string::npos && eq > 0,
-                dealii::ExcMessage("Invalid input: --set expects \"Subsection/Entry=value\", got <" + setting + ">"));
-    const std::string        path  = setting.substr(0, eq);
-    const std::string        value = setting.substr(eq + 1);
-    std::vector<std::string> parts;
-    std::stringstream        ss(path);
-    for (std::string item; std::getline(ss, item, '/');)
-      parts.push_back(dealii::Utilities::trim(item));
-    for (unsigned int i = 0; i + 1 < parts.size(); ++i)
-      prm.enter_subsection(parts[i]);
-    try
-      {
-        prm.set(parts.back(), dealii::Utilities::trim(value));
-      }
-    catch (const std::exception &e)
-      {
-        throw dealii::ExcMessage("Invalid input: --set \"" + setting + "\": " + e.what());
-      }
-    for (unsigned int i = 0; i + 1 < parts.size(); ++i)
-      prm.leave_subsection();
-  }
 } // namespace
 
 
@@ -145,10 +122,9 @@ namespace
    * the overrides as comments), @p source its name.
    */
   void
-  read_case(const CommandLine &line, const unsigned int rank, dealii::ParameterHandler &prm, std::string &original,
-            std::string &source)
+  read_input(const CommandLine &line, const unsigned int rank, dealii::ParameterHandler &prm, std::string &original,
+             std::string &source)
   {
-    using namespace dealii;
     if (line.file.empty())
       {
         source   = "<embedded default case>";
@@ -157,25 +133,37 @@ namespace
           std::cout << "No case file given: running the embedded default case (Newtonian Poiseuille start-up, "
                        "dx = 1/20, t = 0.3). See --help."
                     << std::endl;
-        prm.parse_input_from_string(original, source);
       }
     else
       {
         source = line.file;
         std::ifstream in(line.file);
-        AssertThrow(in.good(), ExcMessage("Invalid input: cannot open the case file <" + line.file + ">"));
+        if (!in.good())
+          throw veisph::InputError("Invalid input: cannot open the case file <" + line.file + ">");
         std::stringstream text;
         text << in.rdbuf();
         original = text.str();
-        prm.parse_input(line.file);
       }
+    veisph::read_case(prm, line.file, original, source, line.overrides);
     for (const auto &o : line.overrides)
-      {
-        apply_override(prm, o);
-        original += "\n# command-line override: --set \"" + o + "\"";
-      }
+      original += "\n# command-line override: --set \"" + o + "\"";
     if (!line.overrides.empty())
       original += "\n";
+  }
+
+
+
+  /** The message of an error found before the run: deal.II's report without its boilerplate. */
+  std::string
+  setup_error_message(const std::exception &e)
+  {
+    if (const auto *deal = dynamic_cast<const dealii::ExceptionBase *>(&e))
+      {
+        std::ostringstream info;
+        deal->print_info(info);
+        return dealii::Utilities::trim(info.str());
+      }
+    return e.what();
   }
 } // namespace
 
@@ -211,7 +199,7 @@ main(int argc, char **argv)
           return 0;
         }
       std::string original, source;
-      read_case(line, rank, prm, original, source);
+      read_input(line, rank, prm, original, source);
       veisph::Parameters parameters;
       parameters.parse(prm, source);
       std::ostringstream used;
@@ -221,7 +209,7 @@ main(int argc, char **argv)
   catch (const std::exception &e)
     {
       if (rank == 0)
-        std::cerr << "\nveisph: error\n" << e.what() << std::endl;
+        std::cerr << "\nveisph: error\n" << setup_error_message(e) << std::endl;
       return 1;
     }
 

@@ -4,6 +4,7 @@
 #include <deal.II/base/exceptions.h>
 
 #include <veisph/boundary/geometry.h>
+#include <veisph/core/input_error.h>
 
 #include <cmath>
 #include <sstream>
@@ -15,8 +16,7 @@ namespace veisph
     [[noreturn]] void
     geometry_error(const std::string &source, const std::string &entry, const std::string &what)
     {
-      throw dealii::ExcMessage("Invalid input in " + source + ", subsection 'Geometry', entry '" + entry +
-                               "': " + what);
+      input_error(source, "Geometry", entry, what);
     }
 
     bool
@@ -101,16 +101,16 @@ namespace veisph
         p.tangential_velocity = velocities[k];
         patches.push_back(p);
       }
-    if (area2 <= 0)
-      geometry_error(source, "Nodes",
-                     "the boundary polygon is clockwise or degenerate (signed area " + std::to_string(0.5 * area2) +
-                       "); list the nodes counter-clockwise");
     for (unsigned int k = 0; k < n; ++k)
       for (unsigned int l = k + 2; l < n; ++l)
         if (!(k == 0 && l == n - 1) && segments_intersect(patches[k].a, patches[k].b, patches[l].a, patches[l].b))
           geometry_error(source, "Nodes",
                          "patches " + std::to_string(k + 1) + " and " + std::to_string(l + 1) +
                            " intersect: the polygon must not cross itself");
+    if (area2 <= 0)
+      geometry_error(source, "Nodes",
+                     "the boundary polygon is clockwise or degenerate (signed area " + std::to_string(0.5 * area2) +
+                       "); list the nodes counter-clockwise");
   }
 
 
@@ -297,20 +297,20 @@ namespace veisph
   {
     for (unsigned int d = 0; d < dim; ++d)
       if (upper_corner[d] - lower_corner[d] < 3 * spacing)
-        throw dealii::ExcMessage(
-          "Invalid input in " + source + ", subsection 'Discretisation', entry 'Particle spacing': the spacing " +
-          std::to_string(spacing) + " gives fewer than 3 particles across the domain; it must be at most " +
-          std::to_string((upper_corner[d] - lower_corner[d]) / 3));
+        input_error(source, "Discretisation", "Particle spacing",
+                    "the spacing " + std::to_string(spacing) +
+                      " gives fewer than 3 particles across the domain; it must be at most " +
+                      std::to_string((upper_corner[d] - lower_corner[d]) / 3));
     for (unsigned int d = 0; d < dim; ++d)
       if (periodic[d] && period(d) < 2 * support)
-        throw dealii::ExcMessage("Invalid input in " + source + ", subsection 'Discretisation': the kernel support (" +
-                                 std::to_string(support) + ") is larger than half the periodic length " +
-                                 std::to_string(period(d)) + "; reduce 'Particle spacing' or 'Smoothing length ratio'");
+        throw InputError("Invalid input in " + source + ", subsection 'Discretisation': the kernel support (" +
+                         std::to_string(support) + ") is larger than half the periodic length " +
+                         std::to_string(period(d)) + "; reduce 'Particle spacing' or 'Smoothing length ratio'");
     for (unsigned int d = 0; d < dim; ++d)
       if (!periodic[d] && upper_corner[d] - lower_corner[d] < 2 * support)
-        throw dealii::ExcMessage("Invalid input in " + source + ", subsection 'Discretisation': the kernel support (" +
-                                 std::to_string(support) + ") is larger than half the domain extent " +
-                                 std::to_string(upper_corner[d] - lower_corner[d]) +
-                                 "; reduce 'Particle spacing' or 'Smoothing length ratio'");
+        throw InputError("Invalid input in " + source + ", subsection 'Discretisation': the kernel support (" +
+                         std::to_string(support) + ") is larger than half the domain extent " +
+                         std::to_string(upper_corner[d] - lower_corner[d]) +
+                         "; reduce 'Particle spacing' or 'Smoothing length ratio'");
   }
 } // namespace veisph

@@ -10,10 +10,40 @@
 #include <veisph/core/input_error.h>
 
 #include <cmath>
+#include <iostream>
 #include <map>
+#include <regex>
+#include <sstream>
 
 namespace veisph
 {
+  namespace
+  {
+    /** Why an expression failed: muparser's message and position, or deal.II's report of it. */
+    std::string
+    parser_reason(const std::string &report, const std::exception &e)
+    {
+      std::smatch m;
+      if (std::regex_search(report, m, std::regex(R"(Message:\s*<([^>]*)>)")))
+        {
+          std::string reason = m[1].str();
+          std::smatch formula;
+          if (std::regex_search(report, formula, std::regex(R"(Formula:\s*<([^>]*)>)")))
+            reason += " in <" + dealii::Utilities::trim(formula[1].str()) + ">";
+          return reason;
+        }
+      if (const auto *deal = dynamic_cast<const dealii::ExceptionBase *>(&e))
+        {
+          std::ostringstream info;
+          deal->print_info(info);
+          return dealii::Utilities::trim(info.str());
+        }
+      return e.what();
+    }
+  } // namespace
+
+
+
   std::unique_ptr<dealii::FunctionParser<dim>>
   make_function(const std::string &expressions, const unsigned int n_components)
   {
@@ -34,6 +64,10 @@ namespace veisph
       input_error(source, subsection, entry,
                   "expected " + std::to_string(n_components) + " expression(s) separated by ';', got " +
                     std::to_string(parts.size()) + " in <" + expressions + ">");
+    // muparser's own report goes to std::cerr: keep it for the message instead
+    std::ostringstream muparser_report;
+    std::streambuf    *cerr_buffer = std::cerr.rdbuf(muparser_report.rdbuf());
+    std::string        reason;
     try
       {
         dealii::FunctionParser<2> f(n_components);
@@ -43,9 +77,12 @@ namespace veisph
       }
     catch (const std::exception &e)
       {
-        input_error(source, subsection, entry,
-                    "the expression <" + expressions + ">" + which +
-                      " does not parse as a function of x, y, t: " + std::string(e.what()).substr(0, 300));
+        reason = parser_reason(muparser_report.str(), e);
       }
+    std::cerr.rdbuf(cerr_buffer);
+    if (!reason.empty())
+      input_error(source, subsection, entry,
+                  "the expression <" + expressions + ">" + which +
+                    " does not parse as a function of x, y, t: " + reason);
   }
 } // namespace veisph

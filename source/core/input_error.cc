@@ -1,20 +1,50 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // Copyright (C) 2026 the veisph authors
 
-#include <deal.II/base/exceptions.h>
-
 #include <veisph/core/input_error.h>
 
 #include <cmath>
+#include <map>
 
 namespace veisph
 {
+  namespace
+  {
+    /** Where each entry was set, by "Subsection/Entry". */
+    std::map<std::string, std::string> &
+    locations()
+    {
+      static std::map<std::string, std::string> where;
+      return where;
+    }
+  } // namespace
+
+
+
+  void
+  remember_entry_location(const std::string &path, const std::string &where)
+  {
+    locations()[path] = where;
+  }
+
+
+
+  std::string
+  entry_location(const std::string &path)
+  {
+    const auto it = locations().find(path);
+    return it == locations().end() ? std::string() : it->second;
+  }
+
+
+
   void
   input_error(const std::string &source, const std::string &subsection, const std::string &entry,
               const std::string &what)
   {
-    throw dealii::ExcMessage("Invalid input in " + source + ", subsection '" + subsection + "', entry '" + entry +
-                             "': " + what);
+    const std::string where = entry_location(subsection + "/" + entry);
+    throw InputError("Invalid input in " + (where.empty() ? source : where) + ", subsection '" + subsection +
+                     "', entry '" + entry + "': " + what);
   }
 
 

@@ -2,6 +2,8 @@
 // Copyright (C) 2026 the veisph authors
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/utilities.h>
 
 #include <veisph/core/parameter_manual.h>
 
@@ -39,6 +41,14 @@ namespace veisph
       return what + " from " + lo + " to " + hi;
     }
 
+    /** The parts of a list pattern's description. */
+    struct ListPattern
+    {
+      std::string element;
+      std::size_t min_length = 0, max_length = 0;
+      std::string separator = ",";
+    };
+
     /** Split @p text at the outermost '<' ... '>' of a list pattern: the element's description. */
     std::string
     list_element(const std::string &text, std::size_t &end)
@@ -58,6 +68,54 @@ namespace veisph
       return text;
     }
   } // namespace
+
+
+
+  namespace
+  {
+    /** The parts of @p d if it describes a list ("[List of <...> of length A...B (inclusive) ...]"). */
+    bool
+    parse_list(const std::string &d, ListPattern &list)
+    {
+      if (d.rfind("[List of <", 0) != 0)
+        return false;
+      std::size_t       end;
+      std::smatch       m;
+      const std::string element = list_element(d, end);
+      const std::string rest    = d.substr(end + 1);
+      list.element              = element;
+      if (std::regex_search(rest, m, std::regex(R"(separated by <(.*)>)")))
+        list.separator = m[1].str();
+      if (!std::regex_search(rest, m, std::regex(R"(of length (\d+)\.\.\.(\d+))")))
+        return false;
+      list.min_length = std::stoull(m[1].str());
+      list.max_length = std::stoull(m[2].str());
+      return true;
+    }
+  } // namespace
+
+
+
+  bool
+  matches_pattern(const std::string &d, const std::string &value)
+  {
+    ListPattern list;
+    if (parse_list(d, list))
+      {
+        // as deal.II's Patterns::List: split at the separator, trim, and an empty value is an empty list
+        std::vector<std::string> parts;
+        if (!dealii::Utilities::trim(value).empty())
+          parts = dealii::Utilities::split_string_list(value, list.separator);
+        if (parts.size() < list.min_length || parts.size() > list.max_length)
+          return false;
+        for (const auto &part : parts)
+          if (!matches_pattern(list.element, part))
+            return false;
+        return true;
+      }
+    const auto pattern = dealii::Patterns::pattern_factory(d);
+    return pattern && pattern->match(value);
+  }
 
 
 
@@ -83,23 +141,16 @@ namespace veisph
       return "text";
     if (d == "[DirectoryName]")
       return "a directory name";
-    if (d.rfind("[List of <", 0) == 0)
+    ListPattern list;
+    if (parse_list(d, list))
       {
-        std::size_t       end;
-        const std::string element   = list_element(d, end);
-        const std::string rest      = d.substr(end + 1);
-        std::string       separator = ",";
-        if (std::regex_search(rest, m, std::regex(R"(separated by <(.*)>)")))
-          separator = m[1].str();
         std::string length;
-        if (std::regex_search(rest, m, std::regex(R"(of length (\d+)\.\.\.(\d+))")))
-          {
-            if (m[1].str() == m[2].str())
-              length = m[1].str() + " ";
-            else if (m[1].str() != "0" && m[2].str() == "4294967295")
-              length = "at least " + m[1].str() + " ";
-          }
-        return "a list of " + length + "entries separated by '" + separator + "', each " + describe_pattern(element);
+        if (list.min_length == list.max_length)
+          length = std::to_string(list.min_length) + " ";
+        else if (list.min_length > 0 && list.max_length == 4294967295ULL)
+          length = "at least " + std::to_string(list.min_length) + " ";
+        return "a list of " + length + "entries separated by '" + list.separator + "', each " +
+               describe_pattern(list.element);
       }
     return d;
   }

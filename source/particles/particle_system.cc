@@ -7,6 +7,7 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <veisph/core/input_error.h>
 #include <veisph/core/run_failure.h>
 
 #include "particle_system_implementation.h"
@@ -52,22 +53,19 @@ namespace veisph
           {
             const double       ratio = extent / spacing;
             const unsigned int n     = static_cast<unsigned int>(std::round(ratio));
-            AssertThrow(std::abs(ratio - n) < 1e-8 * std::max(1.0, ratio),
-                        ExcMessage("Invalid input in " + source +
-                                   ", subsection 'Discretisation', entry 'Particle spacing': the spacing " +
-                                   std::to_string(spacing) + " must divide the periodic length " +
-                                   std::to_string(extent) + " a whole number of times"));
+            if (!(std::abs(ratio - n) < 1e-8 * std::max(1.0, ratio)))
+              input_error(source, "Discretisation", "Particle spacing",
+                          "the spacing " + std::to_string(spacing) + " must divide the periodic length " +
+                            std::to_string(extent) + " a whole number of times");
             unsigned int m = cell_width_factor;
             if (m == 0)
               m = smallest_divisor_at_least(n, m_min);
-            AssertThrow(m != 0 && m >= m_min && n % m == 0,
-                        ExcMessage("Invalid input in " + source +
-                                   ", subsection 'Discretisation', entry 'Cell width factor': the background cell "
-                                   "width m*dx must be at least the kernel support (m >= " +
-                                   std::to_string(m_min) + ") and divide the " + std::to_string(n) +
-                                   " particle spacings of the periodic length" +
-                                   (cell_width_factor == 0 ? std::string(" (no such m exists; change the spacing)") :
-                                                             std::string(""))));
+            if (!(m != 0 && m >= m_min && n % m == 0))
+              input_error(
+                source, "Discretisation", "Cell width factor",
+                "the background cell width m*dx must be at least the kernel support (m >= " + std::to_string(m_min) +
+                  ") and divide the " + std::to_string(n) + " particle spacings of the periodic length" +
+                  (cell_width_factor == 0 ? std::string(" (no such m exists; change the spacing)") : std::string("")));
             impl->cell_width[d] = m * spacing;
             repetitions[d]      = n / m;
             lo[d]               = geometry.lower()[d];
@@ -76,11 +74,10 @@ namespace veisph
         else
           {
             const unsigned int m = cell_width_factor == 0 ? m_min : cell_width_factor;
-            AssertThrow(m >= m_min,
-                        ExcMessage("Invalid input in " + source +
-                                   ", subsection 'Discretisation', entry 'Cell width factor': the background cell "
-                                   "width m*dx must be at least the kernel support, so m >= " +
-                                   std::to_string(m_min)));
+            if (!(m >= m_min))
+              input_error(source, "Discretisation", "Cell width factor",
+                          "the background cell width m*dx must be at least the kernel support, so m >= " +
+                            std::to_string(m_min));
             const double w             = m * spacing;
             impl->cell_width[d]        = w;
             const unsigned int n_inner = static_cast<unsigned int>(std::ceil(extent / w - 1e-9));

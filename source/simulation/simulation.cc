@@ -6,6 +6,7 @@
 
 #include <veisph/core/expression.h>
 #include <veisph/core/files.h>
+#include <veisph/core/input_error.h>
 #include <veisph/core/run_failure.h>
 #include <veisph/io/checkpoint.h>
 #include <veisph/io/run_summary.h>
@@ -153,9 +154,9 @@ namespace veisph
           }
       }
     ok = Utilities::MPI::broadcast(communicator, ok, 0);
-    AssertThrow(ok == 1, ExcMessage("Invalid input in " + parameters.source +
-                                    ", subsection 'Output', entry 'Directory': cannot create or write the directory <" +
-                                    dir + "> " + why));
+    if (ok != 1)
+      input_error(parameters.source, "Output", "Directory",
+                  "cannot create or write the directory <" + dir + "> " + why);
     if (rank == 0)
       {
         write_atomically(dir + "/original.prm", original_input);

@@ -34,3 +34,15 @@ ENDFOREACH()
 
 VEISPH_ADD_BAD_INPUT_TEST(missing_case_file @missing ${CMAKE_CURRENT_SOURCE_DIR}/missing_case_file.expect)
 VEISPH_ADD_BAD_INPUT_TEST(unknown_option @option ${CMAKE_CURRENT_SOURCE_DIR}/unknown_option.expect)
+
+# Mistakes in --set arguments, on a shipped case: the message names the argument.
+MACRO(VEISPH_ADD_BAD_SET_TEST _name _setting)
+  FOREACH(_n 1 2)
+    ADD_TEST(NAME bad_input/${_name}.mpirun=${_n}
+             COMMAND bash ${_bad_input_driver} $<TARGET_FILE:veisph> ${_n} ${CMAKE_SOURCE_DIR}/prm/poiseuille_newtonian.prm
+                     ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.expect --set ${_setting})
+    SET_TESTS_PROPERTIES(bad_input/${_name}.mpirun=${_n} PROPERTIES LABELS "bad_input" TIMEOUT 120)
+  ENDFOREACH()
+ENDMACRO()
+VEISPH_ADD_BAD_SET_TEST(set_misspelt_entry "Physics/Viscosity ration=0.2")
+VEISPH_ADD_BAD_SET_TEST(set_out_of_range "Pressure solver/Tolerance=2")

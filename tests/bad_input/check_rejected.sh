@@ -18,7 +18,9 @@
 #   (a) the exit code is non-zero,
 #   (b) the run did not time out (a hang is a failure),
 #   (c) the combined stdout+stderr contains the expected substring and, for a
-#       file-based case, the case file name.
+#       file-based case, the case file name;
+#   (d) it holds none of deal.II's exception report ("An error occurred in line",
+#       "The violated condition was", "Stacktrace", "Additional information:").
 # Runs of white space (deal.II wraps messages at about 70 characters) are
 # collapsed to one space in both the output and the expected substring before
 # comparing.
@@ -103,6 +105,13 @@ fi
 if [ -n "$name" ] && ! printf '%s' "$flat" | grep -qF -- "$name"; then
   fail "exit code $rc, but the output does not name the case file <$name>"
 fi
+
+# (d) the message is the user's: none of deal.II's exception report
+for boilerplate in "An error occurred in line" "The violated condition was" "Stacktrace" "Additional information:"; do
+  if printf '%s' "$flat" | grep -qF -- "$boilerplate"; then
+    fail "exit code $rc, but the output holds deal.II's exception report (<$boilerplate>)"
+  fi
+done
 
 echo "OK: rejected with exit code $rc and the expected message"
 exit 0

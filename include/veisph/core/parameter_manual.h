@@ -23,6 +23,15 @@ namespace veisph
   std::string
   describe_pattern(const std::string &pattern_description);
 
+  /**
+   * Whether @p value matches the pattern of the machine-readable
+   * @p pattern_description. Lists are split and checked here, element by
+   * element (deal.II 9.4's Patterns::pattern_factory() rebuilds nested lists
+   * wrongly); other patterns are rebuilt with pattern_factory().
+   */
+  bool
+  matches_pattern(const std::string &pattern_description, const std::string &value);
+
   /** The layouts of print_manual(). */
   enum class ManualFormat
   {
