@@ -173,6 +173,13 @@ int
 main(int argc, char **argv)
 {
   using namespace dealii;
+  // Open MPI's shared-memory file-pointer component (sharedfp/sm) keeps a
+  // named semaphore per file name in /dev/shm while a file is open: a run
+  // killed while writing a checkpoint leaves it locked, and every later run
+  // then hangs in its first checkpoint. deal.II writes at explicit offsets
+  // and needs no shared file pointer: use another component, unless the
+  // user chose one.
+  setenv("OMPI_MCA_sharedfp", "^sm", 0);
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const MPI_Comm                   comm = MPI_COMM_WORLD;
   const unsigned int               rank = Utilities::MPI::this_mpi_process(comm);
