@@ -167,7 +167,9 @@ SWEEP_SKIP = {
 
 # Viscoelastic options, on the Oldroyd-B channel (prm/poiseuille.prm)
 CONSTITUTIVE_MODELS = ["newtonian", "fene-p", "fene-cr", "linear ptt", "exponential ptt", "giesekus"]
-VISCOELASTIC_OPTIONS = [[f"Physics/Constitutive model={m}"] for m in CONSTITUTIVE_MODELS] + [
+# (the channel's Waters-King reference describes Oldroyd-B only, so it is switched off for the others)
+VISCOELASTIC_OPTIONS = [[f"Physics/Constitutive model={m}", "Output/Reference solution=none"]
+                        for m in CONSTITUTIVE_MODELS] + [
     ["Physics/Conformation formulation=plain"],
     ["Physics/EVSS alpha=0.5"],
     ["Physics/Mirror stress=copy"],

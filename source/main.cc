@@ -142,7 +142,15 @@ namespace
           throw veisph::InputError("Invalid input: cannot open the case file <" + line.file + ">");
         std::stringstream text;
         text << in.rdbuf();
-        original = text.str();
+        original            = text.str();
+        bool sets_something = false;
+        for (std::string l; std::getline(text, l);)
+          sets_something = sets_something || !dealii::Utilities::trim(l.substr(0, l.find('#'))).empty();
+        if (!sets_something)
+          throw veisph::InputError("Invalid input: the case file <" + line.file +
+                                   "> is empty (it sets no entry). Run veisph without a case file for the embedded "
+                                   "default case, or start from a case in prm/ (veisph --print-parameters lists "
+                                   "every entry).");
       }
     veisph::read_case(prm, line.file, original, source, line.overrides);
     for (const auto &o : line.overrides)

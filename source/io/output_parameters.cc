@@ -18,6 +18,8 @@ namespace veisph
                                                               {"taylor green", ReferenceSolution::taylor_green},
                                                               {"poiseuille", ReferenceSolution::poiseuille},
                                                               {"plane couette", ReferenceSolution::plane_couette},
+                                                              {"plane couette steady",
+                                                               ReferenceSolution::plane_couette_steady},
                                                               {"waters king", ReferenceSolution::waters_king}};
 
 
@@ -40,8 +42,10 @@ namespace veisph
       prm.declare_entry("Reference solution", "none", Patterns::Selection(reference_solution_names.pattern()),
                         "Analytic solution to compare with at every output time (errors.csv): 'taylor green' (unit "
                         "periodic box), 'poiseuille' (Newtonian start-up between the bottom and top walls, driven "
-                        "by the x body force), 'plane couette' (start-up between the moving bottom and top walls), "
-                        "'waters king' (Oldroyd-B channel start-up).");
+                        "by the x body force), 'plane couette' (Newtonian start-up between the moving bottom and top "
+                        "walls), 'plane couette steady' (the steady linear profile between them, which every "
+                        "constitutive model has), 'waters king' (Oldroyd-B channel start-up). A reference that does "
+                        "not describe the case (model, geometry, body force) is refused.");
       prm.declare_entry("Error bound", "0", Patterns::Double(0),
                         "If > 0: the run fails unless the velocity L-infinity error (relative to the analytic maximum "
                         "speed) stays at most this at every output time after t = 0.");

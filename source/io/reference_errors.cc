@@ -105,7 +105,9 @@ namespace veisph
         else if (solution == ReferenceSolution::waters_king)
           ua[0] = waters_king->velocity(x[1], y0, H, force_x);
         else
-          ua[0] = analytic::plane_couette(x[1], time, y0, H, ub, ut, viscosity);
+          ua[0] = solution == ReferenceSolution::plane_couette_steady ?
+                    ub + (ut - ub) * (x[1] - y0) / H :
+                    analytic::plane_couette(x[1], time, y0, H, ub, ut, viscosity);
         const Vector2 err = Vector2({u[0], u[1]}) - ua;
         e2 += err.norm_square();
         a2 += ua.norm_square();

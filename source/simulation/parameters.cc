@@ -4,6 +4,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <veisph/simulation/parameters.h>
+#include <veisph/simulation/reference_solution_check.h>
 
 namespace veisph
 {
@@ -40,5 +41,6 @@ namespace veisph
     output.parse(prm, source);
     parallel.parse(prm);
     checkpoint.parse(prm);
+    check_reference_solution(*this);
   }
 } // namespace veisph

@@ -10,6 +10,7 @@
 #include <veisph/core/run_failure.h>
 #include <veisph/io/checkpoint.h>
 #include <veisph/io/run_summary.h>
+#include <veisph/simulation/problem_size.h>
 
 #include "simulation_implementation.h"
 
@@ -93,6 +94,14 @@ namespace veisph
     declare_fields();
     declare_statistics();
 
+    const double clearance    = 0.25 * dx;
+    const auto   fluid_region = make_function(prm.initial_conditions.fluid_region, 1);
+    const auto   is_fluid     = [&](const Point2 &x) {
+      return geometry->in_fluid(x, clearance) && fluid_region->value(x) > 0;
+    };
+    if (prm.checkpoint.resume.empty())
+      check_problem_size(*geometry, dx, estimate_particle_count(*geometry, dx, is_fluid), layout.n_properties,
+                         communicator, prm.source);
     particles = std::make_unique<ParticleSystem>(communicator, *geometry, dx, kernel.support_radius(),
                                                  prm.discretisation.cell_width_factor, layout, prm.source);
     if (!prm.checkpoint.resume.empty())
@@ -101,15 +110,10 @@ namespace veisph
         checkpointer.resume(prm.checkpoint.resume, prm.source, run, pcout);
       }
     else
-      {
-        const double clearance    = 0.25 * dx;
-        const auto   fluid_region = make_function(prm.initial_conditions.fluid_region, 1);
-        particles->create_lattice(
-          [&](const Point2 &x) { return geometry->in_fluid(x, clearance) && fluid_region->value(x) > 0; });
-      }
-    AssertThrow(particles->n_global_particles() > 0,
-                ExcMessage("Invalid input in " + prm.source +
-                           ": no fluid particle was created; check 'Fluid region' and the geometry"));
+      particles->create_lattice(is_fluid);
+    if (particles->n_global_particles() == 0)
+      throw InputError("Invalid input in " + prm.source +
+                       ": no fluid particle was created; check 'Initial conditions/Fluid region' and the geometry");
     print_header();
 
     if (!state.resumed)

@@ -31,6 +31,8 @@ namespace veisph
     taylor_green,
     poiseuille,
     plane_couette,
+    /** The steady linear profile between the walls: plane Couette flow of any constitutive model. */
+    plane_couette_steady,
     waters_king
   };
 
