@@ -126,6 +126,7 @@ def run_one(args, case, sets, ranks, label, repeat):
     sets.update({"Output/Write particles": False,
                  "Output/Reference solution": "none",
                  "Output/Progress interval": 100000,
+                 "Output/Verbosity": "detailed",  # prints the 'ghost exchange:' line
                  "Output/Interval": 1e9})
     outdir = Path(args.workdir) / f"{label}-r{ranks}-{repeat}"
     result = run_case.run(CASES[case], outdir, sets=sets, ranks=ranks,
@@ -168,7 +169,7 @@ def run_one(args, case, sets, ranks, label, repeat):
 
 
 def parse_ghost_line(stdout):
-    """Read the 'ghost exchange:' line veisph prints after its first sort (if any)."""
+    """Read the 'ghost exchange:' line veisph prints after its first step with 'Output/Verbosity = detailed'."""
     for line in stdout.splitlines():
         if line.startswith("ghost exchange:"):
             fields = dict(part.strip().split("=", 1) for part in line[len("ghost exchange:"):].split(",")

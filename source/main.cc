@@ -11,11 +11,13 @@
 #include <veisph/core/input_error.h>
 #include <veisph/core/parameter_manual.h>
 #include <veisph/core/run_failure.h>
+#include <veisph/io/checkpoint.h>
 #include <veisph/simulation/parameters.h>
 #include <veisph/simulation/simulation.h>
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -39,7 +41,12 @@ Options:
   --resume DIR           continue from a checkpoint: DIR is a checkpoint
                          directory (OUTPUT/checkpoints/step-NNNNNNNNN) or an
                          output directory (its latest complete checkpoint);
-                         same as --set "Checkpoint/Resume from=DIR"
+                         same as --set "Checkpoint/Resume from=DIR". Without
+                         a case file the case is the checkpoint's used.prm
+                         (the case and every --set of the run that wrote it)
+                         and the output goes on in that checkpoint's output
+                         directory: "veisph --resume OUTPUT" alone continues
+                         a run; further --set change entries as usual.
 
 A run writes into the output directory (subsection Output, entry Directory):
 original.prm, used.prm, statistics.csv, errors.csv (cases with a reference
@@ -67,7 +74,38 @@ namespace
     bool                     markdown = false;
     std::string              file;
     std::vector<std::string> overrides;
+    /** The argument of --resume (empty: none). */
+    std::string resume;
   };
+
+  /**
+   * "--resume DIR" without a case file: the case becomes the used.prm that
+   * the checkpoint holds, and the output directory that checkpoint's own
+   * (OUTPUT of OUTPUT/checkpoints/step-N) unless a --set chooses one.
+   */
+  void
+  resume_without_case_file(CommandLine &line)
+  {
+    namespace fs                 = std::filesystem;
+    const std::string checkpoint = veisph::checkpoint::resolve(line.resume);
+    const fs::path    used       = fs::path(checkpoint) / "used.prm";
+    if (!fs::exists(used))
+      throw veisph::InputError("Invalid input: --resume without a case file takes the case from the checkpoint's "
+                               "used.prm, but <" +
+                               checkpoint + "> has none; give the case file: veisph CASE.prm --resume " + line.resume);
+    line.file                = used.string();
+    fs::path checkpoint_path = fs::absolute(checkpoint).lexically_normal();
+    if (checkpoint_path.filename().empty())
+      checkpoint_path = checkpoint_path.parent_path();
+    const fs::path checkpoints_dir = checkpoint_path.parent_path();
+    bool           directory_set   = false;
+    for (const auto &o : line.overrides)
+      directory_set = directory_set || o.rfind("Output/Directory=", 0) == 0;
+    if (!directory_set && checkpoints_dir.filename() == "checkpoints")
+      line.overrides.insert(line.overrides.begin(), "Output/Directory=" + checkpoints_dir.parent_path().string());
+  }
+
+
 
   CommandLine
   parse_command_line(int argc, char **argv)
@@ -96,7 +134,8 @@ namespace
         else if (arg == "--resume")
           {
             AssertThrow(a + 1 < argc, ExcMessage("Invalid input: --resume needs a checkpoint or output directory"));
-            line.overrides.push_back(std::string("Checkpoint/Resume from=") + argv[++a]);
+            line.resume = argv[++a];
+            line.overrides.push_back("Checkpoint/Resume from=" + line.resume);
           }
         else if (arg.rfind("--", 0) == 0)
           {
@@ -111,6 +150,8 @@ namespace
         if (line.help)
           break;
       }
+    if (line.file.empty() && !line.resume.empty())
+      resume_without_case_file(line);
     return line;
   }
 

@@ -14,6 +14,9 @@ namespace veisph
   namespace Patterns = dealii::Patterns;
 
   const Selection<ParticleFormat> particle_format_names{{"vtu", ParticleFormat::vtu}, {"hdf5", ParticleFormat::hdf5}};
+  const Selection<Verbosity>      verbosity_names{{"quiet", Verbosity::quiet},
+                                             {"normal", Verbosity::normal},
+                                             {"detailed", Verbosity::detailed}};
   const Selection<ReferenceSolution> reference_solution_names{{"none", ReferenceSolution::none},
                                                               {"taylor green", ReferenceSolution::taylor_green},
                                                               {"poiseuille", ReferenceSolution::poiseuille},
@@ -39,6 +42,11 @@ namespace veisph
                         "(open that in ParaView); tensor fields are written as scalar components "
                         "(conformation_xx, _xy, _yx, _yy).");
       prm.declare_entry("Progress interval", "100", Patterns::Integer(1), "Steps between progress lines.");
+      prm.declare_entry("Verbosity", "normal", Patterns::Selection(verbosity_names.pattern()),
+                        "quiet: the header, warnings, errors and the final line only. normal: also a progress line "
+                        "every 'Progress interval' steps and the table of timer sections. detailed: also the ghost "
+                        "exchange per rank (ghost particles and bytes sent per step) after the first step and a line "
+                        "for every load-balancing repartition.");
       prm.declare_entry("Reference solution", "none", Patterns::Selection(reference_solution_names.pattern()),
                         "Analytic solution to compare with at every output time (errors.csv): 'taylor green' (unit "
                         "periodic box), 'poiseuille' (Newtonian start-up between the bottom and top walls, driven "
@@ -66,6 +74,7 @@ namespace veisph
     write_particles    = prm.get_bool("Write particles");
     particle_format    = particle_format_names.parse(prm.get("Particle format"));
     progress_interval  = prm.get_integer("Progress interval");
+    verbosity          = verbosity_names.parse(prm.get("Verbosity"));
     reference_solution = reference_solution_names.parse(prm.get("Reference solution"));
     error_bound        = prm.get_double("Error bound");
     test_mode          = prm.get_bool("Test mode");

@@ -71,9 +71,9 @@ namespace veisph
     prm.leave_subsection();
     if (viscoelastic)
       {
-        if (!(physics.elasticity_number > 0))
-          input_error(source, "Physics", "Elasticity number",
-                      "a viscoelastic model needs El > 0 (Wi = El Re is the relaxation time)");
+        if (!(physics.weissenberg_number() > 0))
+          input_error(source, "Physics", physics.weissenberg_given ? "Weissenberg number" : "Elasticity number",
+                      "a viscoelastic model needs Wi = El Re > 0 (the relaxation time)");
         if (!(physics.viscosity_ratio < 1))
           input_error(source, "Physics", "Viscosity ratio",
                       "a viscoelastic model needs beta < 1 (beta = 1 leaves no polymer viscosity)");

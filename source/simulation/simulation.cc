@@ -114,7 +114,6 @@ namespace veisph
     if (particles->n_global_particles() == 0)
       throw InputError("Invalid input in " + prm.source +
                        ": no fluid particle was created; check 'Initial conditions/Fluid region' and the geometry");
-    print_header();
 
     if (!state.resumed)
       {
@@ -124,6 +123,7 @@ namespace veisph
 
     particles->sort();
     particles->gather(real);
+    print_header();
     // a resumed run keeps the partition it was saved with (same rank count)
     if (!state.resumed)
       balance_load();
@@ -241,6 +241,8 @@ namespace veisph
       pcout << ", solvent " << momentum_viscosity << ", "
             << conformation_formulation_names.name(prm.rheology.formulation) << " conformation";
     pcout << ")\n"
+          << "  time step: "
+          << time_step->describe_limits(real, layout.n_properties, velocity_offset, *body_force, state.time) << "\n"
           << "  output in " << prm.output.directory << std::endl;
   }
 
@@ -270,7 +272,8 @@ namespace veisph
     max_speed      = std::sqrt(Utilities::MPI::max(umax, communicator));
     row_wall       = wall;
     statistics.write_row();
-    if (state.step % parameters.output.progress_interval == 0 && !parameters.output.test_mode)
+    if (state.step % parameters.output.progress_interval == 0 && parameters.output.verbosity != Verbosity::quiet &&
+        !parameters.output.test_mode)
       pcout << "step " << std::setw(7) << state.step << "  t = " << std::setprecision(6) << std::setw(10) << state.time
             << "  dt = " << std::setprecision(4) << state.last_dt << "  particles " << particles->n_global_particles()
             << "  ppe " << last_solve.iterations << " (" << std::setprecision(2) << last_solve.residual << ")  wall "
@@ -315,8 +318,9 @@ namespace veisph
     particles->gather(real);
     load_imbalance = particles->load_imbalance();
     ++n_rebalances;
-    pcout << "load balance at step " << state.step << ": owned particles max/mean " << std::setprecision(4) << before
-          << " -> " << load_imbalance << std::setprecision(6) << std::endl;
+    if (parameters.output.verbosity == Verbosity::detailed)
+      pcout << "load balance at step " << state.step << ": owned particles max/mean " << std::setprecision(4) << before
+            << " -> " << load_imbalance << std::setprecision(6) << std::endl;
   }
 
 
@@ -360,7 +364,8 @@ namespace veisph
         pcout << "finished: " << state.step << " steps to t = " << state.time << " in " << wall_time()
               << " s wall time; pressure matrix structure rebuilt in " << state.n_structure_rebuilds << " steps; "
               << "state hash " << std::hex << summary.state_hash << std::dec << std::endl;
-        timer->print_summary();
+        if (prm.output.verbosity != Verbosity::quiet)
+          timer->print_summary();
       }
     if (prm.output.error_bound > 0)
       {
@@ -400,7 +405,8 @@ namespace veisph
     while (s.state.time < prm.time.end_time * (1 - 1e-12) &&
            (prm.time.maximum_steps == 0 || s.state.step < prm.time.maximum_steps))
       {
-        if (s.state.step % prm.parallel.balance_interval == 0)
+        // (set-up has balanced step 0 of a new run)
+        if (s.state.step % prm.parallel.balance_interval == 0 && (s.state.step > 0 || s.state.resumed))
           s.balance_load();
         s.particles->take_snapshot(s.snapshot);
         try

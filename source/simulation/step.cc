@@ -36,7 +36,7 @@ namespace veisph
     project_and_move(dt, t_new);    // 11. u^{n+1}, r^{n+1}
     state.time = t_new;
     ++state.step;
-    if (state.step == 1 && !parameters.output.test_mode)
+    if (state.step == 1 && parameters.output.verbosity == Verbosity::detailed && !parameters.output.test_mode)
       report_ghost_exchange();
   }
 

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 namespace veisph
@@ -24,10 +26,9 @@ namespace veisph
 
 
 
-  TimeStep
-  TimeStepControl::compute(const RealParticles &real, const unsigned int n_properties,
-                           const unsigned int velocity_offset, BodyForce &force, const double time,
-                           const unsigned int step, const double next_output_time) const
+  std::pair<double, double>
+  TimeStepControl::max_speed_and_force(const RealParticles &real, const unsigned int n_properties,
+                                       const unsigned int velocity_offset, BodyForce &force, const double time) const
   {
     double umax = 0, fmax = 0;
     force.set_time(time);
@@ -43,27 +44,69 @@ namespace veisph
       }
     if (force.is_constant())
       fmax = force.constant_value().norm_square();
-    umax          = std::sqrt(dealii::Utilities::MPI::max(umax, communicator));
-    fmax          = std::sqrt(dealii::Utilities::MPI::max(fmax, communicator));
-    const auto &t = parameters;
+    return {std::sqrt(dealii::Utilities::MPI::max(umax, communicator)),
+            std::sqrt(dealii::Utilities::MPI::max(fmax, communicator))};
+  }
+
+
+
+  std::vector<TimeStepControl::Limit>
+  TimeStepControl::limits(const double umax, const double fmax) const
+  {
+    const auto        &t = parameters;
+    std::vector<Limit> result{{"viscous", t.viscous_coefficient * h * h / viscosity}};
+    if (umax > 0)
+      result.push_back({"CFL", t.cfl_coefficient * h / std::max(umax, 1e-10)});
+    if (fmax > 0)
+      result.push_back({"body force", t.force_coefficient * std::sqrt(h / fmax)});
+    if (elastic_wave_speed > 0)
+      {
+        result.push_back({"elastic wave", t.elastic_coefficient * h / elastic_wave_speed});
+        // the explicit conformation diffusion: the viscous limit with kappa
+        if (diffusivity > 0)
+          result.push_back({"conformation diffusion", t.viscous_coefficient * h * h / diffusivity});
+      }
+    result.push_back({"'Maximum time step'", t.maximum_time_step});
+    std::stable_sort(result.begin(), result.end(), [](const Limit &a, const Limit &b) { return a.value < b.value; });
+    return result;
+  }
+
+
+
+  std::string
+  TimeStepControl::describe_limits(const RealParticles &real, const unsigned int n_properties,
+                                   const unsigned int velocity_offset, BodyForce &force, const double time) const
+  {
+    const auto [umax, fmax] = max_speed_and_force(real, n_properties, velocity_offset, force, time);
+    const auto         all  = limits(umax, fmax);
+    std::ostringstream line;
+    line << std::setprecision(3) << all[0].name << " limit " << all[0].value << " binds";
+    for (unsigned int k = 1; k < all.size(); ++k)
+      line << (k == 1 ? " (" : ", ") << all[k].name << " " << all[k].value / all[0].value << "x larger";
+    if (all.size() > 1)
+      line << ")";
+    if (umax == 0)
+      line << "; the CFL limit applies once the fluid moves";
+    return line.str();
+  }
+
+
+
+  TimeStep
+  TimeStepControl::compute(const RealParticles &real, const unsigned int n_properties,
+                           const unsigned int velocity_offset, BodyForce &force, const double time,
+                           const unsigned int step, const double next_output_time) const
+  {
+    const auto [umax, fmax] = max_speed_and_force(real, n_properties, velocity_offset, force, time);
+    const auto &t           = parameters;
     // umax is global: every rank decides alike
     if (!(std::isfinite(umax) && umax <= t.maximum_speed))
       throw RunFailure("Velocity blow-up: max |u| = " + std::to_string(umax) + " exceeds 'Maximum speed' (" +
                        std::to_string(t.maximum_speed) + ", subsection Time) after step " + std::to_string(step) +
                        ", t = " + std::to_string(time) + ".");
     TimeStep result;
-    double   dt      = std::min(t.maximum_time_step, t.viscous_coefficient * h * h / viscosity);
     result.cfl_bound = t.cfl_coefficient * h / std::max(umax, 1e-10);
-    dt               = std::min(dt, result.cfl_bound);
-    if (fmax > 0)
-      dt = std::min(dt, t.force_coefficient * std::sqrt(h / fmax));
-    if (elastic_wave_speed > 0)
-      {
-        dt = std::min(dt, t.elastic_coefficient * h / elastic_wave_speed);
-        // the explicit conformation diffusion: the viscous limit with kappa
-        if (diffusivity > 0)
-          dt = std::min(dt, t.viscous_coefficient * h * h / diffusivity);
-      }
+    double dt        = std::min(result.cfl_bound, limits(umax, fmax).front().value);
     // land exactly on output times and the end time
     const double next_stop = std::min(next_output_time, t.end_time);
     if (next_stop - time < dt * (1 + 1e-9))

@@ -9,7 +9,10 @@
 #   restart      run CASE with checkpoints every 20 steps and kill it with
 #                SIGKILL once it has passed a checkpoint (statistics rows
 #                beyond it written); resume from the output directory to
-#                step L + 30 (L: the latest checkpoint) and compare with an
+#                step L + 30 (L: the latest checkpoint) with no case file
+#                (veisph --resume OUTPUT, run from another working directory:
+#                the case is the checkpoint's used.prm, the output goes on in
+#                OUTPUT) and compare with an
 #                uninterrupted run to the same step: the state hash must be
 #                identical (bit for bit) and statistics.csv identical apart
 #                from the wall-time column, with no gap or duplicate row.
@@ -79,9 +82,11 @@ restart)
   [ -f killed/statistics.csv ] && rows=$(($(wc -l <killed/statistics.csv) - 1))
   check "killed with SIGKILL after its checkpoint, with statistics rows beyond it" $([ -n "$last" ] && [ "$last" -gt 0 ] && [ "$rows" -gt "$last" ]; echo $?)
   target=$((last + 30))
-  run "$nranks" --set 'Output/Directory=killed' --set "Time/Maximum steps=$target" --set 'Time/End time=1000' \
-    --resume killed >resumed.log 2>&1
-  check "resumed run ends normally" $?
+  # one-command resume: no case file, the case comes from the checkpoint's used.prm and the output
+  # goes on in the checkpoint's output directory
+  (cd / && timeout 300 mpirun --allow-run-as-root --oversubscribe -np "$nranks" "$binary" --resume "$work/killed" \
+    --set "Time/Maximum steps=$target") >resumed.log 2>&1
+  check "resumed without the case file (veisph --resume OUTPUT) ends normally" $?
   run "$nranks" --set 'Output/Directory=whole' --set "Time/Maximum steps=$target" --set 'Time/End time=1000' \
     >whole.log 2>&1
   check "uninterrupted run ends normally" $?
@@ -158,7 +163,7 @@ bad_resume)
   run "$nranks" --set 'Output/Directory=first' --set 'Discretisation/Particle spacing=0.025' --resume first >spacing.log 2>&1
   code=$?
   check "different particle spacing rejected (exit 1, named)" $([ $code -eq 1 ] && says spacing.log "Particle spacing"; echo $?)
-  run "$nranks" --set 'Output/Directory=first' --set 'Physics/Constitutive model=newtonian' --resume first >fields.log 2>&1
+  run "$nranks" --set 'Output/Directory=first' --set 'Physics/Constitutive model=newtonian' --set 'Output/Reference solution=none' --set 'Output/Error bound=0' --resume first >fields.log 2>&1
   code=$?
   check "different particle fields rejected (exit 1, named)" $([ $code -eq 1 ] && says fields.log "stores the particle fields"; echo $?)
   ;;

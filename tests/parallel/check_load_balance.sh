@@ -58,7 +58,7 @@ PY
 case $mode in
 balance)
   run 1 one || fail "one-rank run"
-  run "$nranks" on --set "Parallel/Load balancing=true" || fail "balanced run"
+  run "$nranks" on --set "Output/Verbosity=detailed" --set "Parallel/Load balancing=true" || fail "balanced run"
   if [ "$nranks" -eq 1 ]; then
     check "one rank: no repartition" "$([ "$(summary on rebalances)" = 0 ]; echo $?)"
     check "one rank: imbalance 1" "$(/usr/bin/python3 -c "import sys; sys.exit(abs($(summary on load_imbalance) - 1) > 1e-12)"; echo $?)"

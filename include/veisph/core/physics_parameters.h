@@ -25,15 +25,18 @@ namespace veisph
     double prandtl_number    = 1.0;
     double rayleigh_number   = 1.0;
     double elasticity_number = 0.0;
+    /** Whether the case gave 'Reynolds number' and 'Weissenberg number' (else they follow from Ra, Pr, El). */
+    bool reynolds_given    = false;
+    bool weissenberg_given = false;
     /** f = (f_x; f_y) as expressions of x, y, t. */
     std::string body_force     = "0; 0";
     bool        ale_correction = true;
 
-    /** Re = sqrt(Ra/Pr). */
+    /** Re: as given, or sqrt(Ra/Pr). */
     double
     reynolds_number() const;
 
-    /** Wi = El Re. */
+    /** Wi: as given, or El Re. */
     double
     weissenberg_number() const;
 
@@ -41,9 +44,26 @@ namespace veisph
     static void
     declare(dealii::ParameterHandler &prm);
 
-    /** Read and check them; @p source names the input in messages. */
+    /**
+     * Read and check them; @p source names the input in messages.
+     *
+     * Re and Wi, when given, win over Ra, Pr and El: Pr stays as set (1 by
+     * default) and Ra = Re^2 Pr, or Pr = Ra/Re^2 if only Ra is set; El =
+     * Wi/Re. Each derived group is written back into @p prm, so that
+     * used.prm states them all. A case that sets a group together with all
+     * the groups it follows from is refused unless they agree to 1e-9
+     * relative.
+     */
     void
     parse(dealii::ParameterHandler &prm, const std::string &source);
+
+  private:
+    /** The Re and Wi rule of parse(), inside subsection Physics. */
+    void
+    parse_groups(dealii::ParameterHandler &prm, const std::string &source);
+
+    double reynolds    = 1.0;
+    double weissenberg = 0.0;
   };
 } // namespace veisph
 

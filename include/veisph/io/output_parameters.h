@@ -36,7 +36,19 @@ namespace veisph
     waters_king
   };
 
+  /** How much a run prints ('Output/Verbosity'). */
+  enum class Verbosity
+  {
+    /** The header, warnings, errors and the final line. */
+    quiet,
+    /** Also a progress line every 'Progress interval' steps and the timer table. */
+    normal,
+    /** Also the ghost exchange per rank after the first step and every load-balancing repartition. */
+    detailed
+  };
+
   extern const Selection<ParticleFormat>    particle_format_names;
+  extern const Selection<Verbosity>         verbosity_names;
   extern const Selection<ReferenceSolution> reference_solution_names;
 
   /** Subsection Output. */
@@ -47,6 +59,7 @@ namespace veisph
     bool              write_particles    = true;
     ParticleFormat    particle_format    = ParticleFormat::vtu;
     unsigned int      progress_interval  = 100;
+    Verbosity         verbosity          = Verbosity::normal;
     ReferenceSolution reference_solution = ReferenceSolution::none;
     double            error_bound        = 0;
     bool              test_mode          = false;

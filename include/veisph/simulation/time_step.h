@@ -10,6 +10,10 @@
 #include <veisph/core/real_particles.h>
 #include <veisph/simulation/time_parameters.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace veisph
 {
   /** The time step of one step and its CFL limit. */
@@ -50,7 +54,36 @@ namespace veisph
     compute(const RealParticles &real, const unsigned int n_properties, const unsigned int velocity_offset,
             BodyForce &force, const double time, const unsigned int step, const double next_output_time) const;
 
+    /** One limit of the time step: its name and value. */
+    struct Limit
+    {
+      std::string name;
+      double      value;
+    };
+
+    /**
+     * Every limit that applies at max |u| = @p max_speed and max |f| =
+     * @p max_force, by increasing value: the first binds (before the
+     * clipping to output times). The CFL limit is left out at rest.
+     */
+    std::vector<Limit>
+    limits(const double max_speed, const double max_force) const;
+
+    /**
+     * One line for the run header: which limit binds at @p time and the
+     * ratio of the next one to it, e.g. "viscous 3.76e-04 binds (CFL
+     * 2.1x larger, ...)". Collective.
+     */
+    std::string
+    describe_limits(const RealParticles &real, const unsigned int n_properties, const unsigned int velocity_offset,
+                    BodyForce &force, const double time) const;
+
   private:
+    /** The global max |u| and max |f| over the owned particles. Collective. */
+    std::pair<double, double>
+    max_speed_and_force(const RealParticles &real, const unsigned int n_properties, const unsigned int velocity_offset,
+                        BodyForce &force, const double time) const;
+
     MPI_Comm       communicator;
     TimeParameters parameters;
     double         h;
