@@ -9,3 +9,14 @@ ADD_TEST(NAME output_files/hdf5_readable.mpirun=2
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_hdf5.py $<TARGET_FILE:veisph>
           ${CMAKE_SOURCE_DIR}/prm/poiseuille.prm)
 SET_TESTS_PROPERTIES(output_files/hdf5_readable.mpirun=2 PROPERTIES LABELS "output" TIMEOUT 300)
+# The post-processing tools on short 2-rank runs of the Oldroyd-B channel (check_tools.py):
+#   plot_runs      scripts/plot_runs.py: PNGs of a run and of synthetic probes.csv/lines.csv, clear errors
+#   veisph_output  scripts/veisph_output.py reads the vtu and the hdf5 output alike (also with an empty rank)
+#   paraview       ParaView's readers (check_paraview.py under pvbatch) see the same; skipped without pvbatch
+FOREACH(_mode plot_runs veisph_output paraview)
+  ADD_TEST(NAME output_files/${_mode}.mpirun=2
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_tools.py ${_mode} $<TARGET_FILE:veisph>
+            ${CMAKE_SOURCE_DIR}/prm/poiseuille.prm)
+  SET_TESTS_PROPERTIES(output_files/${_mode}.mpirun=2 PROPERTIES LABELS "output" TIMEOUT 300)
+ENDFOREACH()
+SET_TESTS_PROPERTIES(output_files/paraview.mpirun=2 PROPERTIES SKIP_RETURN_CODE 77)

@@ -60,6 +60,7 @@ def check(out, expected_outputs):
 
 
 check(run("full", "Time/End time=0.1"), 3)
-# fluid only in the lower 30% of the channel: the upper rank owns no particle
-check(run("empty_rank", "Time/Maximum steps=4", "Initial conditions/Fluid region=0.3 - y", "Output/Interval=0.0005"), 3)
+# fluid only in the lower 30% of the channel: without load balancing the upper rank owns no particle
+check(run("empty_rank", "Time/Maximum steps=4", "Initial conditions/Fluid region=0.3 - y", "Output/Interval=0.0005",
+          "Parallel/Load balancing=false"), 3)
 print("hdf5 output check passed")
