@@ -77,6 +77,18 @@ namespace veisph
 
 
   SymmetricMatrix2
+  PolymerStress::stress(const double *a) const
+  {
+    SymmetricMatrix2 A;
+    A[0][0] = a[0];
+    A[0][1] = a[1];
+    A[1][1] = a[3];
+    return polymer_coefficient * rheology.model.strain_function(A);
+  }
+
+
+
+  SymmetricMatrix2
   PolymerStress::conformation_at(const RealParticles &real, const unsigned int i) const
   {
     const double    *a = &real.properties[std::size_t(i) * layout->n_properties + conformation_offset];

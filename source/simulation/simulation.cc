@@ -93,6 +93,8 @@ namespace veisph
     prepare_output_directory(original_input, used_parameters);
     declare_fields();
     declare_statistics();
+    probes = std::make_unique<Probes>(communicator, prm.output, *geometry, kernel, volume, velocity_offset,
+                                      pressure_offset, polymer.get(), prm.source);
 
     const double clearance    = 0.25 * dx;
     const auto   fluid_region = make_function(prm.initial_conditions.fluid_region, 1);
@@ -120,6 +122,7 @@ namespace veisph
         statistics.create(prm.output.directory + "/statistics.csv");
         errors->create(prm.output.directory + "/errors.csv");
       }
+    probes->create(state.resumed, state.step, state.time);
 
     particles->sort();
     particles->gather(real);
@@ -272,6 +275,11 @@ namespace veisph
     max_speed      = std::sqrt(Utilities::MPI::max(umax, communicator));
     row_wall       = wall;
     statistics.write_row();
+    if (probes->enabled())
+      {
+        TimerOutput::Scope scope(*timer, "probes");
+        probes->sample(real, layout.n_properties, state.step, state.time);
+      }
     if (state.step % parameters.output.progress_interval == 0 && parameters.output.verbosity != Verbosity::quiet &&
         !parameters.output.test_mode)
       pcout << "step " << std::setw(7) << state.step << "  t = " << std::setprecision(6) << std::setw(10) << state.time
@@ -287,6 +295,7 @@ namespace veisph
   {
     TimerOutput::Scope scope(*timer, "output");
     output.write(*particles, state.time, state.output_counter, rank == 0);
+    probes->sample_lines(real, layout.n_properties, state.time);
     ++state.output_counter;
     state.last_output_step = state.step;
     if (errors->enabled())

@@ -25,6 +25,7 @@
 #include <veisph/pressure/pressure_solver.h>
 #include <veisph/rheology/polymer_stress.h>
 #include <veisph/simulation/parameters.h>
+#include <veisph/simulation/probes.h>
 #include <veisph/simulation/shifting.h>
 #include <veisph/simulation/simulation.h>
 #include <veisph/simulation/time_step.h>
@@ -172,9 +173,11 @@ namespace veisph
     RunState                         state;
     StatisticsTable                  statistics;
     std::unique_ptr<ReferenceErrors> errors;
-    OutputWriter                     output;
-    Checkpointer                     checkpointer;
-    unsigned int                     n_rebalances = 0;
+    /** probes.csv and lines.csv ('Output/Probe points', 'Sample lines'). */
+    std::unique_ptr<Probes> probes;
+    OutputWriter            output;
+    Checkpointer            checkpointer;
+    unsigned int            n_rebalances = 0;
     /** max / mean of the owned particles at the last load check. */
     double load_imbalance = 1;
 

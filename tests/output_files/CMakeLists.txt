@@ -20,3 +20,11 @@ FOREACH(_mode plot_runs veisph_output paraview)
   SET_TESTS_PROPERTIES(output_files/${_mode}.mpirun=2 PROPERTIES LABELS "output" TIMEOUT 300)
 ENDFOREACH()
 SET_TESTS_PROPERTIES(output_files/paraview.mpirun=2 PROPERTIES SKIP_RETURN_CODE 77)
+# Probes and sample lines against the analytic channel start-up, continued bit for bit by a resume
+# without the case file; the viscoelastic columns (check_probes.py).
+FOREACH(_n 1 2)
+  ADD_TEST(NAME output_files/probes.mpirun=${_n}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_probes.py $<TARGET_FILE:veisph> ${_n}
+            ${CMAKE_SOURCE_DIR}/tests/poiseuille_startup.prm ${CMAKE_SOURCE_DIR})
+  SET_TESTS_PROPERTIES(output_files/probes.mpirun=${_n} PROPERTIES LABELS "output" TIMEOUT 300)
+ENDFOREACH()

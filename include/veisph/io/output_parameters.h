@@ -5,8 +5,10 @@
 #define veisph_io_output_parameters_h
 
 #include <veisph/core/selection.h>
+#include <veisph/core/types.h>
 
 #include <string>
+#include <vector>
 
 namespace dealii
 {
@@ -51,18 +53,32 @@ namespace veisph
   extern const Selection<Verbosity>         verbosity_names;
   extern const Selection<ReferenceSolution> reference_solution_names;
 
+  /** A straight line sampled at evenly spaced points ('Output/Sample lines'). */
+  struct SampleLine
+  {
+    Point2       start;
+    Point2       end;
+    unsigned int n_points = 2;
+  };
+
   /** Subsection Output. */
   struct OutputParameters
   {
-    std::string       directory          = "veisph-run";
-    double            interval           = 0.1;
-    bool              write_particles    = true;
-    ParticleFormat    particle_format    = ParticleFormat::vtu;
-    unsigned int      progress_interval  = 100;
-    Verbosity         verbosity          = Verbosity::normal;
-    ReferenceSolution reference_solution = ReferenceSolution::none;
-    double            error_bound        = 0;
-    bool              test_mode          = false;
+    std::string    directory         = "veisph-run";
+    double         interval          = 0.1;
+    bool           write_particles   = true;
+    ParticleFormat particle_format   = ParticleFormat::vtu;
+    unsigned int   progress_interval = 100;
+    Verbosity      verbosity         = Verbosity::normal;
+    /** Points where probes.csv samples the fields. */
+    std::vector<Point2> probe_points;
+    /** Simulated time between probe samples (0: every step). */
+    double probe_interval = 0;
+    /** Lines sampled into lines.csv at every output time. */
+    std::vector<SampleLine> sample_lines;
+    ReferenceSolution       reference_solution = ReferenceSolution::none;
+    double                  error_bound        = 0;
+    bool                    test_mode          = false;
 
     /** Declare the entries of subsection Output. */
     static void

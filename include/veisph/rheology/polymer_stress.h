@@ -101,6 +101,21 @@ namespace veisph
       return eigenvalue_min;
     }
 
+    /** Offset of the conformation A (xx, xy, yx, yy) in a particle's properties. */
+    unsigned int
+    conformation_field() const
+    {
+      return conformation_offset;
+    }
+
+    /**
+     * The polymer stress tau_p = (1 - beta)/(Re Wi) f_S(A) of the
+     * conformation @p a (xx, xy, yx, yy), in the units of the momentum
+     * equation (rho U^2).
+     */
+    SymmetricMatrix2
+    stress(const double *a) const;
+
   private:
     /** The field f (Psi or A) of the real particles and, for the ALE correction, its reflected images. */
     void

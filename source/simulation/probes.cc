@@ -1,0 +1,311 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
+
+#include <veisph/core/files.h>
+#include <veisph/core/input_error.h>
+#include <veisph/rheology/polymer_stress.h>
+#include <veisph/simulation/probes.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace veisph
+{
+  namespace
+  {
+    /** Keep the lines of @p file whose first column (a number) is at most @p last; the header stays. */
+    void
+    truncate_after(const std::string &file, const double last)
+    {
+      std::ifstream in(file);
+      if (!in.good())
+        return;
+      std::ostringstream kept;
+      std::string        line;
+      for (bool header = true; std::getline(in, line); header = false)
+        if (header || std::stod(line.substr(0, line.find(','))) <= last + 1e-9 * std::abs(last))
+          kept << line << '\n';
+      in.close();
+      write_atomically(file, kept.str());
+    }
+
+    /** Write @p v to @p out, "nan" if it is not finite. */
+    void
+    write_value(std::ostream &out, const double v)
+    {
+      if (std::isfinite(v))
+        out << v;
+      else
+        out << "nan";
+    }
+  } // namespace
+
+
+
+  Probes::Probes(const MPI_Comm comm, const OutputParameters &output, const Geometry &geometry, const Kernel &kernel,
+                 const double volume, const unsigned int velocity_offset, const unsigned int pressure_offset,
+                 const PolymerStress *polymer, const std::string &source)
+    : communicator(comm)
+    , directory(output.directory)
+    , geometry(geometry)
+    , kernel(kernel)
+    , volume(volume)
+    , velocity_offset(velocity_offset)
+    , pressure_offset(pressure_offset)
+    , polymer(polymer)
+    , points(output.probe_points)
+    , interval(output.probe_interval)
+  {
+    names = {"velocity_x", "velocity_y", "pressure"};
+    if (polymer)
+      names.insert(names.end(), {"conformation_xx", "conformation_xy", "conformation_yy", "polymer_stress_xx",
+                                 "polymer_stress_xy", "polymer_stress_yy", "first_normal_stress_difference"});
+    for (unsigned int k = 0; k < points.size(); ++k)
+      {
+        if (!in_domain(points[k]))
+          input_error(source, "Output", "Probe points",
+                      "point " + std::to_string(k + 1) + " (" + number_to_string(points[k][0]) + ", " +
+                        number_to_string(points[k][1]) + ") is not in the fluid domain");
+      }
+    for (unsigned int l = 0; l < output.sample_lines.size(); ++l)
+      {
+        const SampleLine &line = output.sample_lines[l];
+        for (unsigned int k = 0; k < line.n_points; ++k)
+          {
+            const double f = double(k) / (line.n_points - 1);
+            lines.push_back(line.start + f * (line.end - line.start));
+            line_of.push_back(l);
+            index_on_line.push_back(k);
+            distance_on_line.push_back(f * (line.end - line.start).norm());
+          }
+      }
+  }
+
+
+
+  bool
+  Probes::in_domain(const Point2 &point) const
+  {
+    // in the fluid or on its boundary: the point or one of four points a
+    // hair's breadth away (1e-9 of the domain size) in the fluid
+    const double eps = 1e-9 * std::max(1.0, (geometry.upper() - geometry.lower()).norm());
+    for (unsigned int k = 0; k < 5; ++k)
+      {
+        Point2 x = point;
+        if (k > 0)
+          x[(k - 1) / 2] += (k % 2 == 0 ? eps : -eps);
+        geometry.wrap(x);
+        if (geometry.in_fluid(x))
+          return true;
+      }
+    return false;
+  }
+
+
+
+  void
+  Probes::create(const bool resumed, const unsigned int step, const double time)
+  {
+    last_time = resumed ? time : -std::numeric_limits<double>::infinity();
+    if (dealii::Utilities::MPI::this_mpi_process(communicator) != 0)
+      return;
+    const auto start = [&](const std::string &file, const std::string &columns) {
+      if (resumed)
+        return truncate_after(file, file.find("probes") != std::string::npos ? step : time);
+      std::ofstream out(file);
+      out << columns;
+      for (const auto &name : names)
+        out << ',' << name;
+      out << '\n';
+      AssertThrow(out.good(), dealii::ExcMessage("Could not write " + file));
+    };
+    if (!points.empty())
+      start(directory + "/probes.csv", "step,time,probe,x,y");
+    if (!lines.empty())
+      start(directory + "/lines.csv", "time,line,point,s,x,y");
+  }
+
+
+
+  void
+  Probes::particle_values(const double *p, double *q) const
+  {
+    q[0] = p[velocity_offset];
+    q[1] = p[velocity_offset + 1];
+    q[2] = p[pressure_offset];
+    if (polymer)
+      {
+        const double *a = p + polymer->conformation_field();
+        const auto    t = polymer->stress(a);
+        q[3]            = a[0];
+        q[4]            = a[1];
+        q[5]            = a[3];
+        q[6]            = t[0][0];
+        q[7]            = t[0][1];
+        q[8]            = t[1][1];
+        q[9]            = t[0][0] - t[1][1];
+      }
+  }
+
+
+
+  std::vector<double>
+  Probes::interpolate(const RealParticles &real, const unsigned int n_properties, const std::vector<Point2> &at) const
+  {
+    // per point: the moments M = sum w P P^T of the basis P = (1, X, Y,
+    // X^2, XY, Y^2), (X, Y) = (x_j - x)/h (36 numbers), then sum w q P for
+    // each quantity q (6 numbers each)
+    const unsigned int  nq = names.size(), stride = n_basis * n_basis + n_basis * nq;
+    const double        r2 = kernel.support_radius() * kernel.support_radius();
+    const double        h  = kernel.smoothing_length();
+    std::vector<double> sums(at.size() * stride, 0.0), q(nq);
+    for (unsigned int i = 0; i < real.n_local; ++i)
+      {
+        bool have_values = false;
+        for (unsigned int k = 0; k < at.size(); ++k)
+          {
+            Vector2 d = real.position[i] - at[k];
+            for (unsigned int c = 0; c < dim; ++c)
+              if (geometry.is_periodic(c))
+                d[c] -= geometry.period(c) * std::round(d[c] / geometry.period(c));
+            if (d.norm_square() >= r2)
+              continue;
+            if (!have_values)
+              particle_values(&real.properties[std::size_t(i) * n_properties], q.data());
+            have_values    = true;
+            const double w = kernel.value(d.norm()) * volume;
+            const double X = d[0] / h, Y = d[1] / h;
+            const double P[n_basis] = {1, X, Y, X * X, X * Y, Y * Y};
+            double      *s          = &sums[k * stride];
+            for (unsigned int a = 0; a < n_basis; ++a)
+              for (unsigned int b = 0; b < n_basis; ++b)
+                s[a * n_basis + b] += w * P[a] * P[b];
+            for (unsigned int c = 0; c < nq; ++c)
+              for (unsigned int a = 0; a < n_basis; ++a)
+                s[n_basis * n_basis + c * n_basis + a] += w * P[a] * q[c];
+          }
+      }
+    dealii::Utilities::MPI::sum(sums, communicator, sums);
+
+    std::vector<double> result(at.size() * nq, std::numeric_limits<double>::quiet_NaN());
+    for (unsigned int k = 0; k < at.size(); ++k)
+      {
+        const double *s = &sums[k * stride];
+        if (!(s[0] > 0))
+          continue;
+        // the quadratic fit; where it is degenerate, the linear one; else Shepard
+        for (const unsigned int n : {n_basis, 3u, 1u})
+          if (fit_value(s, n, nq, &result[k * nq]))
+            break;
+      }
+    return result;
+  }
+
+
+
+  bool
+  Probes::fit_value(const double *s, const unsigned int n, const unsigned int nq, double *out)
+  {
+    // Gaussian elimination with partial pivoting on the leading n x n block
+    // of the moments, for the nq right-hand sides at once
+    std::vector<double> m(n * (n + nq));
+    for (unsigned int a = 0; a < n; ++a)
+      {
+        for (unsigned int b = 0; b < n; ++b)
+          m[a * (n + nq) + b] = s[a * n_basis + b];
+        for (unsigned int c = 0; c < nq; ++c)
+          m[a * (n + nq) + n + c] = s[n_basis * n_basis + c * n_basis + a];
+      }
+    const unsigned int w = n + nq;
+    for (unsigned int col = 0; col < n; ++col)
+      {
+        unsigned int pivot = col;
+        for (unsigned int r = col + 1; r < n; ++r)
+          if (std::abs(m[r * w + col]) > std::abs(m[pivot * w + col]))
+            pivot = r;
+        // relative to the zeroth moment: the basis is scaled by h
+        if (!(std::abs(m[pivot * w + col]) > 1e-8 * s[0]))
+          return false;
+        for (unsigned int c = 0; c < w; ++c)
+          std::swap(m[col * w + c], m[pivot * w + c]);
+        for (unsigned int r = col + 1; r < n; ++r)
+          {
+            const double f = m[r * w + col] / m[col * w + col];
+            for (unsigned int c = col; c < w; ++c)
+              m[r * w + c] -= f * m[col * w + c];
+          }
+      }
+    for (unsigned int c = 0; c < nq; ++c)
+      {
+        std::vector<double> z(n);
+        for (unsigned int r = n; r-- > 0;)
+          {
+            double v = m[r * w + n + c];
+            for (unsigned int b = r + 1; b < n; ++b)
+              v -= m[r * w + b] * z[b];
+            z[r] = v / m[r * w + r];
+          }
+        out[c] = z[0];
+      }
+    return true;
+  }
+
+
+
+  void
+  Probes::sample(const RealParticles &real, const unsigned int n_properties, const unsigned int step, const double time)
+  {
+    if (points.empty())
+      return;
+    const bool due = interval == 0 ||
+                     !(std::floor(time / interval * (1 + 1e-12)) == std::floor(last_time / interval * (1 + 1e-12)));
+    if (!due)
+      return;
+    last_time                     = time;
+    const std::vector<double> all = interpolate(real, n_properties, points);
+    if (dealii::Utilities::MPI::this_mpi_process(communicator) != 0)
+      return;
+    std::ofstream out(directory + "/probes.csv", std::ios::app);
+    out << std::setprecision(10);
+    for (unsigned int k = 0; k < points.size(); ++k)
+      {
+        out << step << ',' << std::setprecision(12) << time << std::setprecision(10) << ',' << k << ',' << points[k][0]
+            << ',' << points[k][1];
+        for (unsigned int c = 0; c < names.size(); ++c)
+          write_value(out << ',', all[k * names.size() + c]);
+        out << '\n';
+      }
+    AssertThrow(out.good(), dealii::ExcMessage("Could not write " + directory + "/probes.csv"));
+  }
+
+
+
+  void
+  Probes::sample_lines(const RealParticles &real, const unsigned int n_properties, const double time)
+  {
+    if (lines.empty())
+      return;
+    const std::vector<double> all = interpolate(real, n_properties, lines);
+    if (dealii::Utilities::MPI::this_mpi_process(communicator) != 0)
+      return;
+    std::ofstream out(directory + "/lines.csv", std::ios::app);
+    out << std::setprecision(10);
+    for (unsigned int k = 0; k < lines.size(); ++k)
+      {
+        const bool inside = in_domain(lines[k]);
+        out << std::setprecision(12) << time << std::setprecision(10) << ',' << line_of[k] << ',' << index_on_line[k]
+            << ',' << distance_on_line[k] << ',' << lines[k][0] << ',' << lines[k][1];
+        for (unsigned int c = 0; c < names.size(); ++c)
+          write_value(out << ',', inside ? all[k * names.size() + c] : std::numeric_limits<double>::quiet_NaN());
+        out << '\n';
+      }
+    AssertThrow(out.good(), dealii::ExcMessage("Could not write " + directory + "/lines.csv"));
+  }
+} // namespace veisph
