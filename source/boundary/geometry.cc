@@ -194,6 +194,28 @@ namespace veisph
               if (periodic[d] && 2 * ci.radius >= period(d))
                 geometry_error(source, "Circles",
                                "circle " + std::to_string(c + 1) + " is wider than the periodic length");
+            for (unsigned int d = 0; d < dim; ++d)
+              if (periodic[d] &&
+                  (ci.centre[d] - ci.radius <= lower_corner[d] || ci.centre[d] + ci.radius >= upper_corner[d]))
+                geometry_error(source, "Circles",
+                               "obstacle circle " + std::to_string(c + 1) + " crosses the periodic side " +
+                                 std::string(d == 0 ? "x = " : "y = ") +
+                                 number_to_string(ci.centre[d] - ci.radius <= lower_corner[d] ? lower_corner[d] :
+                                                                                                upper_corner[d]) +
+                                 ": its periodic image would be no obstacle; move it inside the periodic box");
+          }
+        else
+          {
+            if (!inside_polygon(ci.centre))
+              geometry_error(source, "Circles",
+                             "outer circle " + std::to_string(c + 1) +
+                               " has its centre outside the boundary polygon, so it contains no fluid");
+            for (unsigned int k = 0; k < n; ++k)
+              if (distance_to_segment(ci.centre, patches[k].a, patches[k].b) < -ci.radius)
+                geometry_error(source, "Circles",
+                               "outer circle " + std::to_string(c + 1) + " cuts patch " + std::to_string(k + 1) +
+                                 " of the polygon; it must lie inside the polygon (or leave 'Nodes' empty: "
+                                 "the domain is then the inside of the circle)");
           }
         for (unsigned int o = 0; o < c; ++o)
           {

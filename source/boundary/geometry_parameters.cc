@@ -29,9 +29,54 @@ namespace veisph
 
 
 
+  void
+  GeometryParameters::bounded_by_outer_circle(ParameterHandler &prm, const std::string &source)
+  {
+    unsigned int n_outer = 0;
+    for (const auto &c : circles)
+      n_outer += c[2] < 0 ? 1 : 0;
+    if (n_outer != 1)
+      input_error(source, "Geometry", "Nodes",
+                  "is empty, so the domain must be the inside of an outer circle (a circle with radius < 0 in "
+                  "'Circles'); " +
+                    std::string(n_outer == 0 ? "there is none" : "there is more than one"));
+    prm.enter_subsection("Geometry");
+    for (const std::string entry : {"Patch types", "Periodic partners", "Patch velocities"})
+      if (!entry_location("Geometry/" + entry).empty() && !dealii::Utilities::trim(prm.get(entry)).empty())
+        {
+          prm.leave_subsection();
+          input_error(source, "Geometry", entry,
+                      "describes patches, but 'Nodes' is empty: the domain is the inside of the outer circle and "
+                      "has no patches; remove this entry");
+        }
+    prm.leave_subsection();
+    patch_types.clear();
+    periodic_partners.clear();
+    patch_velocities.clear();
+  }
+
+
+
   std::unique_ptr<Geometry>
   GeometryParameters::make_geometry(const std::string &source) const
   {
+    if (nodes.empty())
+      {
+        // the background mesh needs a box: walls at twice the outer radius from the centre, which no
+        // particle comes near (so they have no mirrors)
+        GeometryParameters box = *this;
+        for (const auto &c : circles)
+          if (c[2] < 0)
+            {
+              const double L = -2 * c[2];
+              box.nodes      = {Point2(c[0] - L, c[1] - L), Point2(c[0] + L, c[1] - L), Point2(c[0] + L, c[1] + L),
+                                Point2(c[0] - L, c[1] + L)};
+            }
+        box.patch_types.assign(4, PatchType::wall);
+        box.periodic_partners.assign(4, 0);
+        box.patch_velocities.assign(4, "0");
+        return box.make_geometry(source);
+      }
     std::vector<std::function<double(const Point2 &, const double)>> velocities;
     for (const auto &expression : patch_velocities)
       {
@@ -58,7 +103,8 @@ namespace veisph
                         Patterns::List(Patterns::List(Patterns::Double(), 2, 2, ","), 0, Patterns::List::max_int_value,
                                        ";"),
                         "Boundary polygon nodes 'x,y ; x,y ; ...', counter-clockwise; patch k runs from node k to "
-                        "node k+1 (the last patch closes the polygon).");
+                        "node k+1 (the last patch closes the polygon). Empty: the domain is the inside of the one "
+                        "outer circle of 'Circles' (Taylor-Couette flow); the patch entries are then left out.");
       prm.declare_entry("Patch types", "wall, periodic, wall, periodic",
                         Patterns::List(Patterns::Selection(patch_type_names.pattern())),
                         "Type of each patch: wall (mirror particles, no slip with the patch velocity), periodic "
@@ -108,6 +154,8 @@ namespace veisph
         }
     }
     prm.leave_subsection();
+    if (nodes.empty())
+      bounded_by_outer_circle(prm, source);
     for (unsigned int k = 0; k < patch_types.size(); ++k)
       if (patch_types[k] == PatchType::open)
         input_error(source, "Geometry", "Patch types",

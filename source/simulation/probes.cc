@@ -8,6 +8,7 @@
 #include <veisph/core/input_error.h>
 #include <veisph/rheology/polymer_stress.h>
 #include <veisph/simulation/probes.h>
+#include <veisph/sph/quadratic_fit.h>
 
 #include <algorithm>
 #include <cmath>
@@ -159,13 +160,10 @@ namespace veisph
   std::vector<double>
   Probes::interpolate(const RealParticles &real, const unsigned int n_properties, const std::vector<Point2> &at) const
   {
-    // per point: the moments M = sum w P P^T of the basis P = (1, X, Y,
-    // X^2, XY, Y^2), (X, Y) = (x_j - x)/h (36 numbers), then sum w q P for
-    // each quantity q (6 numbers each)
-    const unsigned int  nq = names.size(), stride = n_basis * n_basis + n_basis * nq;
+    const unsigned int  nq = names.size();
+    const QuadraticFit  fit(nq, kernel.smoothing_length());
     const double        r2 = kernel.support_radius() * kernel.support_radius();
-    const double        h  = kernel.smoothing_length();
-    std::vector<double> sums(at.size() * stride, 0.0), q(nq);
+    std::vector<double> sums(at.size() * fit.stride(), 0.0), q(nq);
     for (unsigned int i = 0; i < real.n_local; ++i)
       {
         bool have_values = false;
@@ -179,82 +177,15 @@ namespace veisph
               continue;
             if (!have_values)
               particle_values(&real.properties[std::size_t(i) * n_properties], q.data());
-            have_values    = true;
-            const double w = kernel.value(d.norm()) * volume;
-            const double X = d[0] / h, Y = d[1] / h;
-            const double P[n_basis] = {1, X, Y, X * X, X * Y, Y * Y};
-            double      *s          = &sums[k * stride];
-            for (unsigned int a = 0; a < n_basis; ++a)
-              for (unsigned int b = 0; b < n_basis; ++b)
-                s[a * n_basis + b] += w * P[a] * P[b];
-            for (unsigned int c = 0; c < nq; ++c)
-              for (unsigned int a = 0; a < n_basis; ++a)
-                s[n_basis * n_basis + c * n_basis + a] += w * P[a] * q[c];
+            have_values = true;
+            fit.add(&sums[k * fit.stride()], d, kernel.value(d.norm()) * volume, q.data());
           }
       }
     dealii::Utilities::MPI::sum(sums, communicator, sums);
-
     std::vector<double> result(at.size() * nq, std::numeric_limits<double>::quiet_NaN());
     for (unsigned int k = 0; k < at.size(); ++k)
-      {
-        const double *s = &sums[k * stride];
-        if (!(s[0] > 0))
-          continue;
-        // the quadratic fit; where it is degenerate, the linear one; else Shepard
-        for (const unsigned int n : {n_basis, 3u, 1u})
-          if (fit_value(s, n, nq, &result[k * nq]))
-            break;
-      }
+      fit.solve(&sums[k * fit.stride()], &result[k * nq]);
     return result;
-  }
-
-
-
-  bool
-  Probes::fit_value(const double *s, const unsigned int n, const unsigned int nq, double *out)
-  {
-    // Gaussian elimination with partial pivoting on the leading n x n block
-    // of the moments, for the nq right-hand sides at once
-    std::vector<double> m(n * (n + nq));
-    for (unsigned int a = 0; a < n; ++a)
-      {
-        for (unsigned int b = 0; b < n; ++b)
-          m[a * (n + nq) + b] = s[a * n_basis + b];
-        for (unsigned int c = 0; c < nq; ++c)
-          m[a * (n + nq) + n + c] = s[n_basis * n_basis + c * n_basis + a];
-      }
-    const unsigned int w = n + nq;
-    for (unsigned int col = 0; col < n; ++col)
-      {
-        unsigned int pivot = col;
-        for (unsigned int r = col + 1; r < n; ++r)
-          if (std::abs(m[r * w + col]) > std::abs(m[pivot * w + col]))
-            pivot = r;
-        // relative to the zeroth moment: the basis is scaled by h
-        if (!(std::abs(m[pivot * w + col]) > 1e-8 * s[0]))
-          return false;
-        for (unsigned int c = 0; c < w; ++c)
-          std::swap(m[col * w + c], m[pivot * w + c]);
-        for (unsigned int r = col + 1; r < n; ++r)
-          {
-            const double f = m[r * w + col] / m[col * w + col];
-            for (unsigned int c = col; c < w; ++c)
-              m[r * w + c] -= f * m[col * w + c];
-          }
-      }
-    for (unsigned int c = 0; c < nq; ++c)
-      {
-        std::vector<double> z(n);
-        for (unsigned int r = n; r-- > 0;)
-          {
-            double v = m[r * w + n + c];
-            for (unsigned int b = r + 1; b < n; ++b)
-              v -= m[r * w + b] * z[b];
-            z[r] = v / m[r * w + r];
-          }
-        out[c] = z[0];
-      }
-    return true;
   }
 
 

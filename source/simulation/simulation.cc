@@ -92,6 +92,10 @@ namespace veisph
 
     prepare_output_directory(original_input, used_parameters);
     declare_fields();
+    if (!prm.geometry.circles.empty())
+      surface_forces =
+        std::make_unique<SurfaceForces>(communicator, *geometry, kernel, volume, dx, velocity_offset, pressure_offset,
+                                        polymer ? prm.physics.viscosity_ratio * viscosity : viscosity, polymer.get());
     declare_statistics();
     probes = std::make_unique<Probes>(communicator, prm.output, *geometry, kernel, volume, velocity_offset,
                                       pressure_offset, polymer.get(), prm.source);
@@ -218,6 +222,8 @@ namespace veisph
     statistics.add_column("wall_seconds", 6, [this]() { return row_wall; });
     if (polymer)
       polymer->declare_statistics(statistics);
+    if (surface_forces)
+      surface_forces->declare_statistics(statistics);
   }
 
 
@@ -274,6 +280,11 @@ namespace veisph
     kinetic_energy = Utilities::MPI::sum(ke, communicator);
     max_speed      = std::sqrt(Utilities::MPI::max(umax, communicator));
     row_wall       = wall;
+    if (surface_forces)
+      {
+        TimerOutput::Scope scope(*timer, "surface forces");
+        surface_forces->compute(real, layout.n_properties);
+      }
     statistics.write_row();
     if (probes->enabled())
       {

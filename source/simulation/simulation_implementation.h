@@ -28,6 +28,7 @@
 #include <veisph/simulation/probes.h>
 #include <veisph/simulation/shifting.h>
 #include <veisph/simulation/simulation.h>
+#include <veisph/simulation/surface_forces.h>
 #include <veisph/simulation/time_step.h>
 #include <veisph/sph/kernel.h>
 #include <veisph/sph/neighbour_list.h>
@@ -175,9 +176,11 @@ namespace veisph
     std::unique_ptr<ReferenceErrors> errors;
     /** probes.csv and lines.csv ('Output/Probe points', 'Sample lines'). */
     std::unique_ptr<Probes> probes;
-    OutputWriter            output;
-    Checkpointer            checkpointer;
-    unsigned int            n_rebalances = 0;
+    /** Drag, lift and torque of the circles (scenes with circles only). */
+    std::unique_ptr<SurfaceForces> surface_forces;
+    OutputWriter                   output;
+    Checkpointer                   checkpointer;
+    unsigned int                   n_rebalances = 0;
     /** max / mean of the owned particles at the last load check. */
     double load_imbalance = 1;
 

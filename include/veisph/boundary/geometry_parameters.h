@@ -56,6 +56,15 @@ namespace veisph
      */
     void
     parse(dealii::ParameterHandler &prm, const std::string &source);
+
+  private:
+    /**
+     * With 'Nodes' empty: check that there is exactly one outer circle and
+     * that no patch entry was set, and clear the patch entries (their
+     * defaults describe the default polygon).
+     */
+    void
+    bounded_by_outer_circle(dealii::ParameterHandler &prm, const std::string &source);
   };
 } // namespace veisph
 

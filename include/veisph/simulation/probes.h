@@ -21,7 +21,7 @@ namespace veisph
   /**
    * Fields at fixed points (probes.csv, 'Output/Probe points') and along
    * straight lines (lines.csv, 'Output/Sample lines'), interpolated from the
-   * fluid particles by a quadratic moving least-squares fit: at a point x,
+   * fluid particles by a quadratic moving least-squares fit (QuadraticFit): at a point x,
    * f(x) = a_0 of the fit a . P(x_j - x), P = (1, X, Y, X^2, XY, Y^2), that
    * minimises sum_j W(|x_j - x|) V (f_j - a . P(x_j - x))^2 over the
    * particles in the kernel support (periodic images included). It
@@ -87,17 +87,6 @@ namespace veisph
     interpolate(const RealParticles &real, const unsigned int n_properties, const std::vector<Point2> &at) const;
 
   private:
-    /** The basis of the fit: 1, X, Y, X^2, XY, Y^2. */
-    static constexpr unsigned int n_basis = 6;
-
-    /**
-     * The value a_0 of the fit with the first @p n basis functions, from
-     * the moments @p s (interpolate()), for the @p nq quantities into
-     * @p out; false if the moment matrix is degenerate.
-     */
-    static bool
-    fit_value(const double *s, const unsigned int n, const unsigned int nq, double *out);
-
     /** Whether @p x lies in the fluid or on its boundary (walls included). */
     bool
     in_domain(const Point2 &x) const;

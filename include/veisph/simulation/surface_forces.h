@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#ifndef veisph_simulation_surface_forces_h
+#define veisph_simulation_surface_forces_h
+
+#include <deal.II/base/mpi.h>
+
+#include <veisph/boundary/geometry.h>
+#include <veisph/core/real_particles.h>
+#include <veisph/io/statistics_table.h>
+#include <veisph/sph/kernel.h>
+
+#include <vector>
+
+namespace veisph
+{
+  class PolymerStress;
+
+  /**
+   * The force and torque the fluid exerts on every circle, per unit depth:
+   * F = oint sigma n ds and T = oint (x - c) x (sigma n) ds about its
+   * centre c, n the normal from the body into the fluid, with the stress
+   * sigma = -p I + eta_s (grad u + grad u^T) + tau_p in the units of the
+   * momentum equation (eta_s = beta/Re, or 1/Re for a Newtonian fluid;
+   * tau_p as PolymerStress::stress()).
+   *
+   * The surface is sampled at points half a particle spacing apart; at each
+   * the pressure, the velocity gradient and tau_p come from a quadratic
+   * moving least-squares fit (QuadraticFit) over the fluid particles within
+   * the kernel support, which all lie on the fluid side. The integral is
+   * the midpoint rule over the samples.
+   *
+   * Columns of statistics.csv per circle k (1-based): circleK_drag, _lift
+   * (the x and y components of F) and circleK_torque, each also split into
+   * _pressure, _solvent and (viscoelastic scenes) _polymer parts.
+   */
+  class SurfaceForces
+  {
+  public:
+    /**
+     * @param dx the particle spacing (the sample spacing is dx/2)
+     * @param solvent_viscosity eta_s
+     * @param polymer null for a Newtonian scene
+     */
+    SurfaceForces(const MPI_Comm comm, const Geometry &geometry, const Kernel &kernel, const double volume,
+                  const double dx, const unsigned int velocity_offset, const unsigned int pressure_offset,
+                  const double solvent_viscosity, const PolymerStress *polymer);
+
+    /** Add the columns of every circle. */
+    void
+    declare_statistics(StatisticsTable &statistics) const;
+
+    /** Evaluate the forces of the owned particles of @p real. Collective. */
+    void
+    compute(const RealParticles &real, const unsigned int n_properties);
+
+  private:
+    /** The parts: pressure, solvent, polymer. */
+    static constexpr unsigned int n_parts = 3;
+
+    /** Index in result of circle k, component (0 drag, 1 lift, 2 torque) and part (n_parts: the sum). */
+    static unsigned int
+    index(const unsigned int k, const unsigned int component, const unsigned int part)
+    {
+      return (k * 3 + component) * (n_parts + 1) + part;
+    }
+
+    MPI_Comm             communicator;
+    const Geometry      &geometry;
+    const Kernel        &kernel;
+    double               volume;
+    unsigned int         velocity_offset, pressure_offset;
+    double               solvent_viscosity;
+    const PolymerStress *polymer;
+    /** Number of samples on each circle. */
+    std::vector<unsigned int> n_samples;
+    std::vector<double>       result;
+  };
+} // namespace veisph
+
+#endif

@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
+#
+# Taylor-Couette flow between an inner circle (radius 1/2, omega = 1) and a fixed outer circle
+# (radius 1), the domain bounded by the outer circle alone (prm/taylor_couette.prm), Newtonian,
+# Re = 1, dx = 1/20 (10 particles across the gap), to t = 0.6 (steady from t = 0.4). Usage:
+#
+#   check_taylor_couette.py BINARY NRANKS CASE.prm
+#
+# Against u_theta = A r + B/r (A = -1/3, B = 1/3) and the torque 4 pi nu B = 4.18879 per unit
+# depth. Measured at this resolution (1 and 2 ranks alike), with dx = 1/30 and 1/40 for the order:
+#   profile relative L2 (lines.csv, 26 points across the gap)  1.22e-2   4.99e-3   3.10e-3
+#   outer torque (circle2_torque)                                -0.81%    -0.05%    +0.19%
+#   inner torque (circle1_torque)                                -9.82%    -5.01%    -3.24%
+# The inner torque converges at order 1.5-1.7; at the convex inner wall the particle velocities
+# lag the exact profile (1% at dx = 1/20), which the torque reflects. The bounds are 15% above
+# the measured values at dx = 1/20; drag and lift vanish by symmetry (to round-off).
+import csv, math, os, shutil, subprocess, sys, tempfile
+
+binary, nranks, case = sys.argv[1], sys.argv[2], sys.argv[3]
+work = tempfile.mkdtemp(prefix="veisph-taylor-couette-")
+env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+out = os.path.join(work, "run")
+subprocess.run(["mpirun", "--oversubscribe", "-np", nranks, binary, case, "--set", "Output/Directory=" + out,
+                "--set", "Discretisation/Particle spacing=0.05", "--set", "Time/End time=0.6",
+                "--set", "Output/Write particles=false"], check=True, env=env, stdout=subprocess.DEVNULL)
+failures = []
+
+
+def check(what, ok):
+    print("%s: %s" % (what, "yes" if ok else "NO"))
+    if not ok:
+        failures.append(what)
+
+
+torque = 4 * math.pi / 3
+last = list(csv.DictReader(open(os.path.join(out, "statistics.csv"))))[-1]
+inner, outer = float(last["circle1_torque"]), float(last["circle2_torque"])
+print("  torque: inner %.5f (%+.2f%%), outer %.5f (%+.2f%%), exact -/+%.5f"
+      % (inner, 100 * (-inner / torque - 1), outer, 100 * (outer / torque - 1), torque))
+check("outer torque within 0.95% of 4 pi nu B", abs(outer / torque - 1) <= 0.0095)
+check("inner torque within 11.3% of -4 pi nu B", abs(-inner / torque - 1) <= 0.113)
+check("pressure exerts no torque on a circle",
+      abs(float(last["circle1_torque_pressure"])) + abs(float(last["circle2_torque_pressure"])) <= 1e-12)
+forces = max(abs(float(last["circle%d_%s" % (k, q)])) for k in (1, 2) for q in ("drag", "lift"))
+check("drag and lift vanish by symmetry (max %.1e)" % forces, forces <= 1e-8)
+check("the sum of the parts is the total",
+      all(abs(float(last["circle%d_%s" % (k, q)]) - float(last["circle%d_%s_pressure" % (k, q)]) -
+              float(last["circle%d_%s_solvent" % (k, q)])) <= 1e-9 for k in (1, 2) for q in ("drag", "lift", "torque")))
+
+rows = [r for r in csv.DictReader(open(os.path.join(out, "lines.csv"))) if abs(float(r["time"]) - 0.6) < 1e-9]
+e2 = a2 = 0.0
+for r in rows:
+    radius = math.hypot(float(r["x"]), float(r["y"]))
+    exact = -radius / 3 + 1 / (3 * radius)
+    e2 += (float(r["velocity_y"]) - exact) ** 2
+    a2 += exact ** 2
+error = math.sqrt(e2 / a2)
+print("  profile relative L2 error %.3e over %d points" % (error, len(rows)))
+check("profile across the gap within 1.4e-2 (relative L2)", len(rows) == 26 and error <= 1.4e-2)
+if failures:
+    print("FAILED: " + "; ".join(failures))
+    sys.exit(1)
+shutil.rmtree(work)
+print("Taylor-Couette check passed")
