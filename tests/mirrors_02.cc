@@ -4,8 +4,8 @@
 // far from every particle) and on a cylinder in a periodic channel: for every particle within the support of a
 // circle, one mirror at the radial reflection c + (2R - r) e_r, carrying u_m = 2 u_w - u (u_w = omega R e_theta
 // the circle's speed at the foot point) and p_m = p + f.(x_m - x), with the normal from the mirror towards the
-// fluid; no mirror of a straight wall in the circle-only scene, no mirror inside the fluid, and the periodic
-// images of the channel's cylinder mirrors.
+// fluid; no mirror of a straight wall in the circle-only scene, no mirror inside the fluid, and every periodic
+// image (among them those of the cylinder's mirrors) a copy by one period of a candidate with the same values.
 
 #include <veisph/boundary/candidates.h>
 #include <veisph/boundary/geometry.h>
@@ -104,6 +104,32 @@ namespace
             ++failures;
           }
       }
+    // a periodic image is a translated copy by a whole period of a candidate that carries the same values
+    unsigned int circle_images = 0;
+    for (unsigned int q = candidates.n_real; q < candidates.size(); ++q)
+      if (candidates.kind[q] == CandidateKind::periodic_image)
+        {
+          bool found = false;
+          for (unsigned int p = 0; p < candidates.size() && !found; ++p)
+            {
+              const Vector2 shift = candidates.position[q] - candidates.position[p];
+              found               = p != q && candidates.kind[p] != CandidateKind::periodic_image &&
+                      candidates.source[p] == candidates.source[q] &&
+                      std::abs(std::abs(shift[0]) - geometry.period(0)) < 1e-12 && std::abs(shift[1]) < 1e-12 &&
+                      (candidates.velocity_map[p] - candidates.velocity_map[q]).norm() < 1e-12 &&
+                      (candidates.velocity_offset[p] - candidates.velocity_offset[q]).norm() < 1e-12 &&
+                      std::abs(candidates.pressure_offset[p] - candidates.pressure_offset[q]) < 1e-12;
+              if (found && candidates.base_kind[q] == CandidateKind::circle_mirror)
+                ++circle_images;
+            }
+          if (!found)
+            {
+              std::cout << name << ": periodic image " << q << " is no copy of a candidate" << std::endl;
+              ++failures;
+            }
+        }
+    if (count[CandidateKind::periodic_image] > 0)
+      std::cout << name << ": " << circle_images << " periodic images of circle mirrors" << std::endl;
     if (circle_mirrors != expected)
       {
         std::cout << name << ": " << circle_mirrors << " circle mirrors, expected " << expected << std::endl;
@@ -138,13 +164,14 @@ main()
     failures += check("taylor couette", *geometry, candidates);
   }
   {
-    // a cylinder of radius 0.2 in a channel 0 < y < 1, periodic in x over 0 < x < 2
+    // a cylinder of radius 0.2 near the periodic side x = 0 of a channel 0 < y < 1, periodic in x over
+    // 0 < x < 2: its mirrors have periodic images beyond x = 2
     GeometryParameters g;
     g.nodes                            = {Point2(0, 0), Point2(2, 0), Point2(2, 1), Point2(0, 1)};
     g.patch_types                      = {PatchType::wall, PatchType::periodic, PatchType::wall, PatchType::periodic};
     g.periodic_partners                = {0, 4, 0, 2};
     g.patch_velocities                 = {"0", "0", "0", "0"};
-    g.circles                          = {{{1.0, 0.5, 0.2, -1.5}}};
+    g.circles                          = {{{0.25, 0.5, 0.2, -1.5}}};
     const auto                geometry = g.make_geometry("mirrors_02");
     std::vector<Point2>       x;
     std::vector<unsigned int> ids;

@@ -49,6 +49,9 @@ namespace veisph
                       "describes patches, but 'Nodes' is empty: the domain is the inside of the outer circle and "
                       "has no patches; remove this entry");
         }
+    // empty in used.prm too, so that it reads back as this case
+    for (const std::string entry : {"Patch types", "Periodic partners", "Patch velocities"})
+      prm.set(entry, "");
     prm.leave_subsection();
     patch_types.clear();
     periodic_partners.clear();
@@ -62,6 +65,8 @@ namespace veisph
   {
     if (nodes.empty())
       {
+        AssertThrow(std::count_if(circles.begin(), circles.end(), [](const auto &c) { return c[2] < 0; }) == 1,
+                    dealii::ExcMessage("A domain without 'Nodes' needs exactly one outer circle"));
         // the background mesh needs a box: walls at twice the outer radius from the centre, which no
         // particle comes near (so they have no mirrors)
         GeometryParameters box = *this;

@@ -49,6 +49,24 @@ namespace veisph
       return !entry_location("Physics/" + entry).empty();
     }
 
+    /** Whether a --set gave it. */
+    bool
+    is_overridden(const std::string &entry)
+    {
+      return entry_location("Physics/" + entry).rfind("--set", 0) == 0;
+    }
+
+    /**
+     * Whether @p base counts as set against the group @p derived given: a
+     * --set of @p derived wins over a @p base from the case file (a resumed
+     * run's used.prm states every group), so that base is derived again.
+     */
+    bool
+    counts_against(const std::string &base, const std::string &derived)
+    {
+      return is_set(base) && (is_overridden(base) || !is_overridden(derived));
+    }
+
     /** Write @p value into the entry, to 17 digits so that reading it back gives the same double. */
     void
     write_back(ParameterHandler &prm, const std::string &entry, const double value)
@@ -139,7 +157,8 @@ namespace veisph
     if (reynolds_given)
       {
         require_positive(reynolds, source, "Physics", "Reynolds number");
-        const bool ra = is_set("Rayleigh number"), pr = is_set("Prandtl number");
+        const bool ra = counts_against("Rayleigh number", "Reynolds number"),
+                   pr = counts_against("Prandtl number", "Reynolds number");
         if (ra && pr && !agree(reynolds, std::sqrt(rayleigh_number / prandtl_number)))
           input_error(source, "Physics", "Reynolds number",
                       number_to_string(reynolds) +
@@ -156,12 +175,13 @@ namespace veisph
       reynolds = std::sqrt(rayleigh_number / prandtl_number);
     if (weissenberg_given)
       {
-        if (is_set("Elasticity number") && !agree(weissenberg, elasticity_number * reynolds))
+        const bool el = counts_against("Elasticity number", "Weissenberg number");
+        if (el && !agree(weissenberg, elasticity_number * reynolds))
           input_error(source, "Physics", "Weissenberg number",
                       number_to_string(weissenberg) +
                         " contradicts 'Elasticity number' = " + number_to_string(elasticity_number) +
                         " (Wi = El Re = " + number_to_string(elasticity_number * reynolds) + "); set Wi alone, or El");
-        if (!is_set("Elasticity number"))
+        if (!el)
           write_back(prm, "Elasticity number", elasticity_number = weissenberg / reynolds);
       }
     else

@@ -147,10 +147,10 @@ namespace veisph
     sample_lines.clear();
     for (const auto &v : parse_groups(line_text, 5, source, "Sample lines", "x0, y0, x1, y1, n"))
       {
-        if (!(v[4] >= 2 && v[4] == std::floor(v[4]) && v[4] <= 100000))
+        if (!(v[4] >= 2 && v[4] == std::floor(v[4]) && v[4] <= 10000))
           input_error(source, "Output", "Sample lines",
                       "line " + std::to_string(sample_lines.size() + 1) + " has n = " + number_to_string(v[4]) +
-                        " points; n must be a whole number from 2 to 100000");
+                        " points; n must be a whole number from 2 to 10000");
         sample_lines.push_back({Point2(v[0], v[1]), Point2(v[2], v[3]), static_cast<unsigned int>(v[4])});
       }
     if (error_bound > 0 && reference_solution == ReferenceSolution::none)

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -21,20 +22,42 @@ namespace veisph
 {
   namespace
   {
-    /** Keep the lines of @p file whose first column (a number) is at most @p last; the header stays. */
+    /**
+     * The header of @p from and its rows whose first column is at most
+     * @p last, written to @p to (the same file or the one of another output
+     * directory); rows that do not parse (a run killed while writing one)
+     * are dropped. If @p from does not exist, @p to gets @p header alone.
+     */
     void
-    truncate_after(const std::string &file, const double last)
+    continue_file(const std::string &from, const std::string &to, const double last, const std::string &header)
     {
-      std::ifstream in(file);
+      std::ifstream in(from);
       if (!in.good())
-        return;
+        {
+          write_atomically(to, header);
+          return;
+        }
       std::ostringstream kept;
       std::string        line;
-      for (bool header = true; std::getline(in, line); header = false)
-        if (header || std::stod(line.substr(0, line.find(','))) <= last + 1e-9 * std::abs(last))
-          kept << line << '\n';
-      in.close();
-      write_atomically(file, kept.str());
+      for (bool first = true; std::getline(in, line); first = false)
+        {
+          bool keep = first;
+          if (!first)
+            try
+              {
+                std::size_t end   = 0;
+                const auto  comma = line.find(',');
+                keep              = comma != std::string::npos &&
+                       std::stod(line.substr(0, comma), &end) <= last + 1e-9 * std::abs(last) && end == comma;
+              }
+            catch (const std::exception &)
+              {
+                keep = false;
+              }
+          if (keep)
+            kept << line << '\n';
+        }
+      write_atomically(to, kept.str());
     }
 
     /** Write @p v to @p out, "nan" if it is not finite. */
@@ -68,6 +91,7 @@ namespace veisph
     if (polymer)
       names.insert(names.end(), {"conformation_xx", "conformation_xy", "conformation_yy", "polymer_stress_xx",
                                  "polymer_stress_xy", "polymer_stress_yy", "first_normal_stress_difference"});
+    check_points(output, geometry, source);
     for (unsigned int k = 0; k < points.size(); ++k)
       {
         if (!in_domain(points[k]))
@@ -87,6 +111,34 @@ namespace veisph
             distance_on_line.push_back(f * (line.end - line.start).norm());
           }
       }
+  }
+
+
+
+  void
+  Probes::check_points(const OutputParameters &output, const Geometry &geometry, const std::string &source)
+  {
+    const double eps     = 1e-9 * std::max(1.0, (geometry.upper() - geometry.lower()).norm());
+    const auto   outside = [&](const Point2 &x) {
+      for (unsigned int d = 0; d < dim; ++d)
+        if (!(x[d] >= geometry.lower()[d] - eps && x[d] <= geometry.upper()[d] + eps))
+          return true;
+      return false;
+    };
+    const auto where = [](const Point2 &x) {
+      return "(" + number_to_string(x[0]) + ", " + number_to_string(x[1]) + ")";
+    };
+    for (unsigned int k = 0; k < output.probe_points.size(); ++k)
+      if (outside(output.probe_points[k]))
+        input_error(source, "Output", "Probe points",
+                    "point " + std::to_string(k + 1) + " " + where(output.probe_points[k]) +
+                      " is not in the fluid domain (it lies outside its bounding box)");
+    for (unsigned int l = 0; l < output.sample_lines.size(); ++l)
+      for (const Point2 &x : {output.sample_lines[l].start, output.sample_lines[l].end})
+        if (outside(x))
+          input_error(source, "Output", "Sample lines",
+                      "line " + std::to_string(l + 1) + " has the end " + where(x) +
+                        " outside the bounding box of the domain");
   }
 
 
@@ -112,25 +164,44 @@ namespace veisph
 
 
   void
-  Probes::create(const bool resumed, const unsigned int step, const double time)
+  Probes::create(const bool resumed, const unsigned int step, const double time, const std::string &resumed_from)
   {
     last_time = resumed ? time : -std::numeric_limits<double>::infinity();
-    if (dealii::Utilities::MPI::this_mpi_process(communicator) != 0)
-      return;
-    const auto start = [&](const std::string &file, const std::string &columns) {
-      if (resumed)
-        return truncate_after(file, file.find("probes") != std::string::npos ? step : time);
-      std::ofstream out(file);
-      out << columns;
-      for (const auto &name : names)
-        out << ',' << name;
-      out << '\n';
-      AssertThrow(out.good(), dealii::ExcMessage("Could not write " + file));
-    };
-    if (!points.empty())
-      start(directory + "/probes.csv", "step,time,probe,x,y");
-    if (!lines.empty())
-      start(directory + "/lines.csv", "time,line,point,s,x,y");
+    // rank 0 writes; an error is raised on every rank alike
+    std::string error;
+    if (dealii::Utilities::MPI::this_mpi_process(communicator) == 0)
+      try
+        {
+          const auto start = [&](const std::string &name, const std::string &columns, const bool wanted,
+                                 const double last) {
+            const std::string file = directory + "/" + name;
+            if (!wanted)
+              {
+                // no stale file of an earlier run in the same directory
+                if (!resumed)
+                  std::filesystem::remove(file);
+                return;
+              }
+            std::string header = columns;
+            for (const auto &n : names)
+              header += "," + n;
+            header += "\n";
+            if (!resumed)
+              write_atomically(file, header);
+            else
+              continue_file(std::filesystem::exists(resumed_from + "/" + name) ? resumed_from + "/" + name : file, file,
+                            last, header);
+          };
+          start("probes.csv", "step,time,probe,x,y", !points.empty(), step);
+          start("lines.csv", "time,line,point,s,x,y", !lines.empty(), time);
+        }
+      catch (const std::exception &e)
+        {
+          error = std::string("Cannot start probes.csv or lines.csv in ") + directory + ": " + e.what();
+        }
+    error = dealii::Utilities::MPI::broadcast(communicator, error, 0);
+    if (!error.empty())
+      throw std::runtime_error(error);
   }
 
 

@@ -90,6 +90,7 @@ namespace veisph
     errors = std::make_unique<ReferenceErrors>(communicator, prm.output, prm.physics, *geometry,
                                                body_force->constant_value()[0], viscosity, volume);
 
+    Probes::check_points(prm.output, *geometry, prm.source);
     prepare_output_directory(original_input, used_parameters);
     declare_fields();
     if (!prm.geometry.circles.empty())
@@ -126,7 +127,11 @@ namespace veisph
         statistics.create(prm.output.directory + "/statistics.csv");
         errors->create(prm.output.directory + "/errors.csv");
       }
-    probes->create(state.resumed, state.step, state.time);
+    probes->create(
+      state.resumed, state.step, state.time,
+      state.resumed ?
+        std::filesystem::path(checkpoint::resolve(prm.checkpoint.resume)).parent_path().parent_path().string() :
+        std::string());
 
     particles->sort();
     particles->gather(real);

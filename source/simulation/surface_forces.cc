@@ -61,47 +61,52 @@ namespace veisph
       first[k + 1] = first[k] + n_samples[k];
     std::vector<double> sums(std::size_t(first.back()) * fit.stride(), 0.0);
     double              q[6];
+    // the periodic images of the centres: a particle may lie within the support of a circle's
+    // surface and of its image's
+    std::vector<Vector2> images;
+    for (const int a : {-1, 0, 1})
+      for (const int b : {-1, 0, 1})
+        if ((a == 0 || geometry.is_periodic(0)) && (b == 0 || geometry.is_periodic(1)))
+          images.push_back(Vector2({a * geometry.period(0), b * geometry.period(1)}));
     for (unsigned int i = 0; i < real.n_local; ++i)
       for (unsigned int k = 0; k < circles.size(); ++k)
-        {
-          const double R = std::abs(circles[k].radius);
-          Vector2      d = real.position[i] - circles[k].centre;
-          for (unsigned int c = 0; c < dim; ++c)
-            if (geometry.is_periodic(c))
-              d[c] -= geometry.period(c) * std::round(d[c] / geometry.period(c));
-          const double r = d.norm();
-          if (std::abs(r - R) >= s || r == 0)
-            continue;
-          const double *p = &real.properties[std::size_t(i) * n_properties];
-          q[0]            = p[velocity_offset];
-          q[1]            = p[velocity_offset + 1];
-          q[2]            = p[pressure_offset];
-          if (polymer)
-            {
-              const auto tau = polymer->stress(p + polymer->conformation_field());
-              q[3]           = tau[0][0];
-              q[4]           = tau[0][1];
-              q[5]           = tau[1][1];
-            }
-          // the samples within the support: |x - sample|^2 = r^2 + R^2 - 2 r R cos(dtheta) < s^2
-          const unsigned int n     = n_samples[k];
-          const double       delta = 2 * M_PI / n;
-          const double       c     = (r * r + R * R - s * s) / (2 * r * R);
-          const double       half  = c <= -1 ? M_PI : std::acos(std::min(1.0, c));
-          const double       theta = std::atan2(d[1], d[0]);
-          const int          lo    = static_cast<int>(std::floor((theta - half) / delta - 0.5));
-          const int          hi    = static_cast<int>(std::ceil((theta + half) / delta - 0.5));
-          for (int m = lo; m <= hi && m < lo + static_cast<int>(n); ++m)
-            {
-              const double  angle  = (m + 0.5) * delta;
-              const Vector2 sample = R * Vector2({std::cos(angle), std::sin(angle)});
-              const Vector2 e      = d - sample;
-              if (e.norm_square() >= s * s)
-                continue;
-              const unsigned int j = first[k] + ((m % static_cast<int>(n)) + n) % n;
-              fit.add(&sums[std::size_t(j) * fit.stride()], e, kernel.value(e.norm()) * volume, q);
-            }
-        }
+        for (const Vector2 &image : images)
+          {
+            const double  R = std::abs(circles[k].radius);
+            const Vector2 d = real.position[i] - (circles[k].centre + image);
+            const double  r = d.norm();
+            if (std::abs(r - R) >= s || r == 0)
+              continue;
+            const double *p = &real.properties[std::size_t(i) * n_properties];
+            q[0]            = p[velocity_offset];
+            q[1]            = p[velocity_offset + 1];
+            q[2]            = p[pressure_offset];
+            if (polymer)
+              {
+                const auto tau = polymer->stress(p + polymer->conformation_field());
+                q[3]           = tau[0][0];
+                q[4]           = tau[0][1];
+                q[5]           = tau[1][1];
+              }
+            // the samples within the support: |x - sample|^2 = r^2 + R^2 - 2 r R cos(dtheta) < s^2
+            const unsigned int n     = n_samples[k];
+            const double       delta = 2 * M_PI / n;
+            const double       c     = (r * r + R * R - s * s) / (2 * r * R);
+            const double       half  = c <= -1 ? M_PI : std::acos(std::min(1.0, c));
+            const double       theta = std::atan2(d[1], d[0]);
+            const int          lo    = static_cast<int>(std::floor((theta - half) / delta - 0.5));
+            const int          hi    = static_cast<int>(std::ceil((theta + half) / delta - 0.5));
+            for (int m = lo; m <= hi && m < lo + static_cast<int>(n); ++m)
+              {
+                const double  angle  = (m + 0.5) * delta;
+                const Vector2 sample = R * Vector2({std::cos(angle), std::sin(angle)});
+                const Vector2 e      = d - sample;
+                if (e.norm_square() >= s * s)
+                  continue;
+                const unsigned int j = first[k] + ((m % static_cast<int>(n)) + n) % n;
+                fit.add(&sums[std::size_t(j) * fit.stride()], e, kernel.value(e.norm()) * volume, q);
+              }
+          }
     dealii::Utilities::MPI::sum(sums, communicator, sums);
 
     std::fill(result.begin(), result.end(), 0.0);

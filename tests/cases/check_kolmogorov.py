@@ -9,8 +9,9 @@
 # Reads the last particle output (scripts/veisph_output.py) and fits the amplitude a of
 # u_x = a sin(k y) against U (1 - exp(-nu k^2 t)), U = F Re/k^2 = 1/16. Measured: +1.03% at 32
 # particles per wavelength, +0.26% at 64 (the shipped file; doc/benchmarks.md); velocity relative
-# L2 error 1.03e-2 at 32. Bounds: amplitude within 1.2%, L2 within 1.2e-2; u_y (measured 3e-6 U) and the mean of u_x
-# vanish (to 1e-5 and 1e-6 of U), the sample line has the same amplitude as the particles.
+# L2 error 1.03e-2 at 32. Bounds: amplitude within 1.2%, L2 within 1.2e-2; u_y (measured 3e-6 U) and the mean of
+# u_x (measured 4e-10 U) vanish (to 1e-5 and 1e-6 of U); the sample line's amplitude equals the particles' (measured
+# 1e-4 apart; bound 2e-3).
 import csv, math, os, shutil, subprocess, sys, tempfile
 import numpy as np
 

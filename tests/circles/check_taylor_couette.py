@@ -40,13 +40,32 @@ print("  torque: inner %.5f (%+.2f%%), outer %.5f (%+.2f%%), exact -/+%.5f"
       % (inner, 100 * (-inner / torque - 1), outer, 100 * (outer / torque - 1), torque))
 check("outer torque within 0.95% of 4 pi nu B", abs(outer / torque - 1) <= 0.0095)
 check("inner torque within 11.3% of -4 pi nu B", abs(-inner / torque - 1) <= 0.113)
+# structure checks (true by construction, up to the printed digits)
 check("pressure exerts no torque on a circle",
       abs(float(last["circle1_torque_pressure"])) + abs(float(last["circle2_torque_pressure"])) <= 1e-12)
 forces = max(abs(float(last["circle%d_%s" % (k, q)])) for k in (1, 2) for q in ("drag", "lift"))
-check("drag and lift vanish by symmetry (max %.1e)" % forces, forces <= 1e-8)
+check("drag and lift vanish by the lattice's symmetry (max %.1e; measured 1.2e-14)" % forces, forces <= 1e-8)
 check("the sum of the parts is the total",
       all(abs(float(last["circle%d_%s" % (k, q)]) - float(last["circle%d_%s_pressure" % (k, q)]) -
               float(last["circle%d_%s_solvent" % (k, q)])) <= 1e-9 for k in (1, 2) for q in ("drag", "lift", "torque")))
+
+# angular momentum balance: in steady state the torques on the two circles cancel; the measured
+# sum, 9.0% of 4 pi nu B, is the inner torque's deficit (bound 10.4%)
+check("inner and outer torques cancel to 10.4%% (%.1f%%)" % (100 * abs(inner + outer) / torque),
+      abs(inner + outer) / torque <= 0.104)
+
+# the run's own used.prm (no polygon) resumes without the case file: from a checkpoint at step 300
+# to the end, the same torques as the uninterrupted run
+first = os.path.join(work, "first")
+subprocess.run(["mpirun", "--oversubscribe", "-np", nranks, binary, case, "--set", "Output/Directory=" + first,
+                "--set", "Discretisation/Particle spacing=0.05", "--set", "Time/End time=0.6",
+                "--set", "Output/Write particles=false", "--set", "Checkpoint/Interval steps=300",
+                "--set", "Time/Maximum steps=300"], check=True, env=env, stdout=subprocess.DEVNULL)
+subprocess.run(["mpirun", "--oversubscribe", "-np", nranks, binary, "--resume", first, "--set",
+                "Time/Maximum steps=0"], check=True, env=env, stdout=subprocess.DEVNULL)
+resumed = list(csv.DictReader(open(os.path.join(first, "statistics.csv"))))[-1]
+check("resumed from its used.prm: the same torques",
+      resumed["circle1_torque"] == last["circle1_torque"] and resumed["circle2_torque"] == last["circle2_torque"])
 
 rows = [r for r in csv.DictReader(open(os.path.join(out, "lines.csv"))) if abs(float(r["time"]) - 0.6) < 1e-9]
 e2 = a2 = 0.0

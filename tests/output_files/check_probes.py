@@ -14,8 +14,9 @@
 #    periodic images x = 0 and x = 1 of one point). Measured relative error at the centre and
 #    at y = 0.1: 2.3e-3 at t = 0.05, 1.5e-3 at t = 0.1, below 1e-4 at t = 0.5; bound 3e-3. The
 #    two periodic images give identical rows.
-#  - a run checkpointed at step 300 and resumed without the case file writes probes.csv and
-#    lines.csv identical to those of the uninterrupted run (no gap, no duplicate row).
+#  - a run checkpointed at step 200 and stopped at 300, resumed without the case file from that
+#    checkpoint into its own and into another directory, writes probes.csv and lines.csv
+#    identical to those of the uninterrupted run (no gap, no duplicate row).
 #  - Oldroyd-B (tests/poiseuille_oldroyd_b.prm, 50 steps): the conformation, polymer stress and N1
 #    columns, consistent with tau_p = (1 - beta)/(Re Wi) (A - I) to 1e-8 (the CSV has 10 digits).
 import csv, os, shutil, subprocess, sys, tempfile
@@ -25,7 +26,7 @@ binary, nranks, case, source = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4
 sys.path.insert(0, os.path.join(source, "benchmarks"))
 import analytic  # noqa: E402
 
-work = tempfile.mkdtemp(prefix="veisph-probes-")
+work = tempfile.mkdtemp(prefix="veisph-sampling-")
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 SETTINGS = ["Output/Probe points=0.5, 0.5; 0.3, 0.1; 0, 0.7; 1, 0.7", "Output/Probe interval=0.05",
             "Output/Sample lines=0.3, 0, 0.3, 1, 41", "Output/Test mode=false"]
@@ -88,16 +89,24 @@ for t in sample_times[1:]:
 print("  probes: max relative error %.2e" % worst)
 check("centre and near-wall probes within 3e-3 of the analytic values", worst <= 3e-3)
 
-# checkpoint at step 300, then "veisph --resume OUTPUT" alone to the end
-first = run("first", "Checkpoint/Interval steps=300", "Time/Maximum steps=300")
-subprocess.run(["mpirun", "--oversubscribe", "-np", nranks, binary, "--resume", first, "--set",
-                "Time/Maximum steps=0"], check=True, env=env, stdout=subprocess.DEVNULL, cwd=work)
+# checkpoint at step 200, stop at step 300 (rows beyond the checkpoint, as a killed run leaves),
+# then "veisph --resume CHECKPOINT" alone to the end: into the same directory, and into another one
+first = run("first", "Checkpoint/Interval steps=200", "Time/Maximum steps=300")
+checkpoint = os.path.join(first, "checkpoints", "step-000000200")
+other = os.path.join(work, "other")
 steps = [int(r["step"]) for r in rows(os.path.join(whole, "statistics.csv"))]
-check("the checkpoint at step 300 is mid-run (%d steps in all)" % steps[-1],
-      os.path.isdir(os.path.join(first, "checkpoints", "step-000000300")) and steps[-1] > 400)
-for name in ("probes.csv", "lines.csv"):
-    check("resumed run: %s identical to the uninterrupted run's" % name,
-          open(os.path.join(first, name)).read() == open(os.path.join(whole, name)).read())
+check("the checkpoint at step 200 is mid-run (%d steps in all), with rows beyond it" % steps[-1],
+      os.path.isdir(checkpoint) and steps[-1] > 400 and
+      max(int(r["step"]) for r in rows(os.path.join(first, "probes.csv"))) > 250)
+subprocess.run(["mpirun", "--oversubscribe", "-np", nranks, binary, "--resume", checkpoint, "--set",
+                "Output/Directory=" + other, "--set", "Time/Maximum steps=0"], check=True, env=env,
+               stdout=subprocess.DEVNULL, cwd=work)
+subprocess.run(["mpirun", "--oversubscribe", "-np", nranks, binary, "--resume", checkpoint, "--set",
+                "Time/Maximum steps=0"], check=True, env=env, stdout=subprocess.DEVNULL, cwd=work)
+for directory in (first, other):
+    for name in ("probes.csv", "lines.csv"):
+        check("resumed into %s: %s identical to the uninterrupted run's" % (os.path.basename(directory), name),
+              open(os.path.join(directory, name)).read() == open(os.path.join(whole, name)).read())
 
 # the viscoelastic columns, on 50 steps of the Oldroyd-B channel (beta = 0.1, Re = Wi = 1):
 # tau_p = (1 - beta)/(Re Wi) (A - I), N1 = tau_xx - tau_yy

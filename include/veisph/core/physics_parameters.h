@@ -52,7 +52,9 @@ namespace veisph
      * Wi/Re. Each derived group is written back into @p prm, so that
      * used.prm states them all. A case that sets a group together with all
      * the groups it follows from is refused unless they agree to 1e-9
-     * relative.
+     * relative; a --set of Re or Wi wins over Ra, Pr or El from the case
+     * file (which are then derived again), so that a resumed run's
+     * used.prm, which states every group, can be given a new Re or Wi.
      */
     void
     parse(dealii::ParameterHandler &prm, const std::string &source);

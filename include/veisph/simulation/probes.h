@@ -57,11 +57,22 @@ namespace veisph
     }
 
     /**
-     * Start probes.csv and lines.csv (rank 0), or, for a run resumed at
-     * @p step and @p time, drop the rows written after them.
+     * Refuse probe points and sample-line ends outside the bounding box of
+     * the domain (before anything is written; the constructor checks the
+     * rest).
+     */
+    static void
+    check_points(const OutputParameters &output, const Geometry &geometry, const std::string &source);
+
+    /**
+     * Start probes.csv and lines.csv (rank 0; a file the case does not ask
+     * for is removed), or, for a run resumed at @p step and @p time from the
+     * output directory @p resumed_from, continue them with the rows up to
+     * the checkpoint (copied over if the run resumes into another
+     * directory). Collective.
      */
     void
-    create(const bool resumed, const unsigned int step, const double time);
+    create(const bool resumed, const unsigned int step, const double time, const std::string &resumed_from);
 
     /** A row per probe point at @p time if a sample is due ('Probe interval'). Collective. */
     void
