@@ -20,13 +20,17 @@ format a run used:
     out["time"], out["points"]        # float, (N, 2) array
     out["fields"]["velocity"]         # (N, 2) array
     out["fields"]["conformation"]     # (N, 2, 2) array (viscoelastic runs)
+    out["fields"]["polymer_stress"]   # (N, 2, 2) array (viscoelastic runs)
 
 Field shapes: scalars (N,), vectors (N, 2) (the z component, always zero in
 2D, is dropped), tensors (N, 2, 2). The vtu format stores a tensor as one
 array of 9 components; the hdf5 format as the scalars NAME_xx, NAME_xy,
 NAME_yx, NAME_yy, which read() joins into the tensor NAME. "id" is returned
-as integers. All other arrays are float64 (the files hold single precision).
-Particles are in file order (rank by rank) unless by_id=True.
+as integers (int64). All other arrays are float64: the vtu files hold double
+precision (and the id as Int64), the hdf5 files single precision (the id
+too, exact up to 2^24; the positions in double). Which fields there are is
+listed in doc/output.md. Particles are in file order (rank by rank) unless
+by_id=True.
 
 counts(run_dir) gives the particle count at each output time from the file
 headers alone. As a script: veisph_output.py RUN_DIR prints the output times,
@@ -106,8 +110,11 @@ def counts(run_dir, fmt=None):
 
 
 def _shape_field(name, values):
-    """Scalars to (N,), 3-vectors to (N, 2), 9-tensors to (N, 2, 2); id to integers."""
-    values = np.asarray(values, dtype=np.float64)
+    """Scalars to (N,), 3-vectors to (N, 2), 9-tensors to (N, 2, 2); id to int64, the rest to float64."""
+    values = np.asarray(values)
+    if name == "id" and values.dtype.kind in "iu":
+        return values.reshape(-1).astype(np.int64)
+    values = values.astype(np.float64)
     if values.ndim == 2 and values.shape[1] == 1:
         values = values[:, 0]
     elif values.ndim == 2 and values.shape[1] == 3:
@@ -130,8 +137,8 @@ def _piece_size(path):
 
 
 def _read_vtu(path):
-    """A .pvtu read piece by piece: the pieces of ranks without particles are skipped
-    (deal.II writes them without a Points element, which VTK's reader reports as an error)."""
+    """A .pvtu read piece by piece; the pieces of ranks without particles, which hold
+    nothing, are skipped."""
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
 
@@ -141,7 +148,7 @@ def _read_vtu(path):
     pieces = [os.path.join(os.path.dirname(path), p.get("Source"))
               for p in root.findall("PUnstructuredGrid/Piece")]
     points = [np.zeros((0, 2))]
-    values = {name: [np.zeros((0, components))] for name, components in arrays}
+    values = {name: [] for name, _ in arrays}
     for piece in pieces:
         if not os.path.isfile(piece):
             raise OutputError("%s: piece %s is missing" % (path, piece))
@@ -158,7 +165,8 @@ def _read_vtu(path):
             if array is None or array.GetNumberOfComponents() != components:
                 raise OutputError("%s: array %s missing or not of %d components" % (piece, name, components))
             values[name].append(vtk_to_numpy(array).reshape(-1, components))
-    fields = {name: _shape_field(name, np.concatenate(values[name])) for name, _ in arrays}
+    fields = {name: _shape_field(name, np.concatenate(values[name]) if values[name] else np.zeros((0, components)))
+              for name, components in arrays}
     return np.concatenate(points), fields
 
 
@@ -253,10 +261,11 @@ def main(argv=None):
             return 0
         out = read(args.run_dir, args.index, fmt)
         print("fields at t = %g (%s):" % (out["time"], out["file"]))
+        width = max([24] + [len(name) for name in out["fields"]])
         for name, values in sorted(out["fields"].items()):
             finite = values[np.isfinite(values)] if values.size else values
             span = "[%.6g, %.6g]" % (finite.min(), finite.max()) if finite.size else "(no values)"
-            print("  %-24s %-7s %-14s %s" % (name, kind(values), "x".join(map(str, values.shape)), span))
+            print("  %-*s %-7s %-14s %s" % (width, name, kind(values), "x".join(map(str, values.shape)), span))
     except BrokenPipeError:  # output piped into head
         sys.stderr.close()
         return 0

@@ -36,11 +36,19 @@ namespace veisph
       prm.declare_entry("Interval", "0.1", Patterns::Double(0), "Simulated time between outputs.");
       prm.declare_entry("Write particles", "true", Patterns::Bool(),
                         "Write the particles at every output time (see 'Particle format').");
+      prm.declare_entry("Internal fields", "false", Patterns::Bool(),
+                        "Also write the per-particle state of the method into the particle output: "
+                        "previous_pressure (with 'Pressure solver/Initial guess = extrapolated'), pressure_gradient "
+                        "(the stored <grad p> of the Verlet step and the wall-curvature correction) and "
+                        "stress_gradient_0 to _7 (the gradients of the polymer stress for extrapolated mirror "
+                        "stress), where the scene stores them. Off: the output holds what users plot (doc/output.md "
+                        "lists the fields). Checkpoints store every field either way.");
       prm.declare_entry("Particle format", "vtu", Patterns::Selection(particle_format_names.pattern()),
-                        "vtu: solution-NNNNN.pvtu with one .vtu per rank, listed in solution.pvd. hdf5: one "
-                        "solution-NNNNN.h5 per output time written with parallel HDF5, listed in solution.xdmf "
-                        "(open that in ParaView); tensor fields are written as scalar components "
-                        "(conformation_xx, _xy, _yx, _yy).");
+                        "vtu: solution-NNNNN.pvtu with one .vtu per rank, listed in solution.pvd (fields in double "
+                        "precision, the particle id as an integer). hdf5: one solution-NNNNN.h5 per output time "
+                        "written with parallel HDF5, listed in solution.xdmf (open that in ParaView); fields and id "
+                        "in single precision, tensor fields as scalar components (conformation_xx, _xy, _yx, _yy). "
+                        "Both hold the same fields (doc/output.md).");
       prm.declare_entry("Progress interval", "100", Patterns::Integer(1), "Steps between progress lines.");
       prm.declare_entry("Verbosity", "normal", Patterns::Selection(verbosity_names.pattern()),
                         "quiet: the header, warnings, errors and the final line only. normal: also a progress line "
@@ -72,6 +80,7 @@ namespace veisph
     directory          = prm.get("Directory");
     interval           = prm.get_double("Interval");
     write_particles    = prm.get_bool("Write particles");
+    internal_fields    = prm.get_bool("Internal fields");
     particle_format    = particle_format_names.parse(prm.get("Particle format"));
     progress_interval  = prm.get_integer("Progress interval");
     verbosity          = verbosity_names.parse(prm.get("Verbosity"));

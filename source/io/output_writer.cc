@@ -25,13 +25,13 @@ namespace veisph
       return;
     if (parameters.particle_format == ParticleFormat::hdf5)
       {
-        records.emplace_back(time, particles.write_hdf5(parameters.directory, counter));
+        records.emplace_back(time, particles.write_hdf5(parameters.directory, counter, parameters.internal_fields));
         if (is_root)
-          particles.write_xdmf(parameters.directory + "/solution.xdmf", records);
+          particles.write_xdmf(parameters.directory + "/solution.xdmf", records, parameters.internal_fields);
       }
     else
       {
-        const std::string pvtu = particles.write_output(parameters.directory, counter);
+        const std::string pvtu = particles.write_output(parameters.directory, counter, parameters.internal_fields);
         records.emplace_back(time, pvtu);
         if (is_root)
           {

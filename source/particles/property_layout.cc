@@ -9,11 +9,39 @@ namespace veisph
 {
   unsigned int
   PropertyLayout::add(const std::string &name, const unsigned int n_components, const bool is_vector,
-                      const std::function<void(const Point2 &, double *)> &initial)
+                      const std::function<void(const Point2 &, double *)> &initial, const Visibility visibility)
   {
-    fields.push_back({name, n_components, is_vector, n_properties, initial});
+    fields.push_back({name, n_components, is_vector, n_properties, initial, visibility});
     n_properties += n_components;
     return fields.back().offset;
+  }
+
+
+
+  void
+  PropertyLayout::add_derived(const std::string &name, const unsigned int n_components, const bool is_vector,
+                              const Evaluator &evaluate)
+  {
+    derived_fields.push_back({name, n_components, is_vector, evaluate});
+  }
+
+
+
+  std::vector<PropertyLayout::OutputField>
+  PropertyLayout::output_fields(const bool with_internal) const
+  {
+    std::vector<OutputField> result;
+    for (const auto &field : fields)
+      if (with_internal || field.visibility == Visibility::output)
+        {
+          const unsigned int offset = field.offset, n = field.n_components;
+          result.push_back({field.name, n, field.is_vector, [offset, n](const double *properties, double *values) {
+                              std::copy(properties + offset, properties + offset + n, values);
+                            }});
+        }
+    for (const auto &field : derived_fields)
+      result.push_back({field.name, field.n_components, field.is_vector, field.evaluate});
+    return result;
   }
 
 

@@ -44,8 +44,31 @@ namespace veisph
       a[2] = A0[1][0];
       a[3] = A0[1][1];
     });
-    if (extrapolate_stress)
-      stress_gradient_offset = scene_layout.add("stress_gradient", 8, false);
+    if (extrapolate_stress) // the previous step's gradients of Phi, for the mirrors: internal
+      stress_gradient_offset = scene_layout.add("stress_gradient", 8, false, {}, PropertyLayout::Visibility::internal);
+    // what users plot, formed from A when the output is written: tau_p = c_p f_S(A)
+    // (units of the momentum equation) and N1 = tau_xx - tau_yy
+    const auto polymer_stress = [model = rheology.model, c_p = polymer_coefficient,
+                                 offset = conformation_offset](const double *properties) {
+      const double    *a = properties + offset;
+      SymmetricMatrix2 A;
+      A[0][0] = a[0];
+      A[0][1] = a[1];
+      A[1][1] = a[3];
+      return SymmetricMatrix2(c_p * model.strain_function(A));
+    };
+    scene_layout.add_derived("polymer_stress", 4, false, [polymer_stress](const double *properties, double *tau) {
+      const SymmetricMatrix2 t = polymer_stress(properties);
+      tau[0]                   = t[0][0];
+      tau[1]                   = t[0][1];
+      tau[2]                   = t[1][0];
+      tau[3]                   = t[1][1];
+    });
+    scene_layout.add_derived("first_normal_stress_difference", 1, false,
+                             [polymer_stress](const double *properties, double *n1) {
+                               const SymmetricMatrix2 t = polymer_stress(properties);
+                               n1[0]                    = t[0][0] - t[1][1];
+                             });
     layout = &scene_layout;
   }
 

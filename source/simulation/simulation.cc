@@ -181,17 +181,17 @@ namespace veisph
       u[1] = initial_velocity->value(x, 1);
     });
     pressure_offset = layout.add("pressure", 1, false);
-    // the pressure solver's initial guess
+    // the pressure solver's initial guess (state of the method: internal)
     extrapolate_pressure = prm.pressure_solver.initial_guess == InitialGuess::extrapolated;
     if (extrapolate_pressure)
-      previous_pressure_offset = layout.add("previous_pressure", 1, false);
-    // the wall-curvature correction and the Verlet step
+      previous_pressure_offset = layout.add("previous_pressure", 1, false, {}, PropertyLayout::Visibility::internal);
+    // the wall-curvature correction and the Verlet step (internal: the gradient of the step before)
     neighbours.set_single_precision(prm.discretisation.single_precision_weights);
     wall_curvature          = prm.discretisation.wall_curvature_correction && prm.geometry.has_walls();
     verlet                  = prm.time.scheme == TimeScheme::verlet;
     store_pressure_gradient = wall_curvature || verlet;
     if (store_pressure_gradient)
-      pressure_gradient_offset = layout.add("pressure_gradient", 2, true);
+      pressure_gradient_offset = layout.add("pressure_gradient", 2, true, {}, PropertyLayout::Visibility::internal);
     // the polymer
     if (polymer)
       polymer->declare_fields(layout);

@@ -20,3 +20,12 @@ FOREACH(_mode plot_runs veisph_output paraview)
   SET_TESTS_PROPERTIES(output_files/${_mode}.mpirun=2 PROPERTIES LABELS "output" TIMEOUT 300)
 ENDFOREACH()
 SET_TESTS_PROPERTIES(output_files/paraview.mpirun=2 PROPERTIES SKIP_RETURN_CODE 77)
+# tau_p and N1 of the particle output against steady Oldroyd-B channel flow (prm/poiseuille.prm at
+# dx = 0.05 to t = 10; the measured errors and why the bounds are what they are:
+# check_polymer_stress.py). About 13 s on one rank, 15-30 s on two.
+FOREACH(_ranks 1 2)
+  ADD_TEST(NAME output_files/polymer_stress.mpirun=${_ranks}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_polymer_stress.py $<TARGET_FILE:veisph>
+            ${CMAKE_SOURCE_DIR}/prm/poiseuille.prm ${_ranks})
+  SET_TESTS_PROPERTIES(output_files/polymer_stress.mpirun=${_ranks} PROPERTIES LABELS "output" TIMEOUT 300)
+ENDFOREACH()

@@ -147,6 +147,12 @@ def check_plot_runs():
     print("plot_runs check passed")
 
 
+def expected_shapes(n):
+    """The fields of the Oldroyd-B channel's particle output (the internal ones are not written)."""
+    return {"id": (n,), "velocity": (n, 2), "pressure": (n,), "conformation": (n, 2, 2), "polymer_stress": (n, 2, 2),
+            "first_normal_stress_difference": (n,)}
+
+
 def check_veisph_output():
     sys.path.insert(0, SCRIPTS)
     import numpy as np
@@ -168,8 +174,7 @@ def check_veisph_output():
             shapes = {k: v.shape for k, v in fields.items()}
             if shapes != {k: v.shape for k, v in b["fields"].items()}:
                 fail("t = %g: fields %s (vtu) and %s (hdf5)" % (a["time"], shapes, {k: v.shape for k, v in b["fields"].items()}))
-            if a["points"].shape != (n, 2) or shapes.get("velocity") != (n, 2) or shapes.get("pressure") != (n,) \
-                    or shapes.get("conformation") != (n, 2, 2) or fields["id"].dtype.kind != "i":
+            if a["points"].shape != (n, 2) or shapes != expected_shapes(n) or fields["id"].dtype.kind != "i":
                 fail("t = %g: points %s, fields %s" % (a["time"], a["points"].shape, shapes))
             if not np.array_equal(fields["id"], np.arange(n)) or not np.array_equal(fields["id"], b["fields"]["id"]):
                 fail("t = %g: ids are not each particle once" % a["time"])
@@ -182,8 +187,9 @@ def check_veisph_output():
             ref = speed[min(speed, key=lambda t: abs(t - a["time"]))]
             if abs(umax - ref) > 1e-6 * max(1.0, ref):
                 fail("t = %g: max |u| %g, statistics.csv %g" % (a["time"], umax, ref))
-            if not np.array_equal(fields["conformation"][:, 0, 1], fields["conformation"][:, 1, 0]):
-                fail("t = %g: conformation not symmetric" % a["time"])
+            for name in ("conformation", "polymer_stress"):
+                if not np.array_equal(fields[name][:, 0, 1], fields[name][:, 1, 0]):
+                    fail("t = %g: %s not symmetric" % (a["time"], name))
         print("%s and %s: same 3 times, %d particles, fields %s"
               % (os.path.basename(vtu), os.path.basename(hdf5), n,
                  ", ".join("%s%s" % (k, list(v.shape[1:])) for k, v in sorted(fields.items()))))
@@ -220,8 +226,7 @@ def check_paraview():
         print("xvfb-run not found: pvbatch without an X display (enough for reading files)")
     command = display + [pvbatch, os.path.join(HERE, "check_paraview.py")] + runs
     result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    # deal.II writes a rank's empty .vtu piece without a Points element: VTK logs an error, reads it fine
-    print("\n".join(line for line in result.stdout.splitlines() if "No Points element" not in line))
+    print(result.stdout.rstrip())
     if result.returncode != 0:
         fail("pvbatch check_paraview.py: exit %d" % result.returncode)
 

@@ -51,12 +51,17 @@ namespace veisph
   extern const Selection<Verbosity>         verbosity_names;
   extern const Selection<ReferenceSolution> reference_solution_names;
 
-  /** Subsection Output. */
+  /**
+   * Subsection Output. internal_fields ('Internal fields') also writes the
+   * fields marked internal (PropertyLayout::Visibility) into the particle
+   * output.
+   */
   struct OutputParameters
   {
     std::string       directory          = "veisph-run";
     double            interval           = 0.1;
     bool              write_particles    = true;
+    bool              internal_fields    = false;
     ParticleFormat    particle_format    = ParticleFormat::vtu;
     unsigned int      progress_interval  = 100;
     Verbosity         verbosity          = Verbosity::normal;

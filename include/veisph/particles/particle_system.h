@@ -126,9 +126,17 @@ namespace veisph
     void
     scatter(const std::vector<Point2> &positions, const std::vector<double> &properties);
 
-    /** Write solution-NNNNN.vtu/.pvtu; returns the .pvtu file name. */
+    /**
+     * Write solution-NNNNN.R.vtu (this rank's owned particles) and, on rank
+     * 0, solution-NNNNN.pvtu; returns the .pvtu file name. The particles are
+     * VTK_VERTEX cells with the point data id (Int64) and the layout's
+     * output fields (PropertyLayout::output_fields(), the internal ones only
+     * with @p internal_fields) in Float64: vectors with three components,
+     * 2x2 tensors with nine (3x3 row by row), other fields of several
+     * components as scalars NAME_0, NAME_1, ... Collective.
+     */
     std::string
-    write_output(const std::string &directory, const unsigned int counter) const;
+    write_output(const std::string &directory, const unsigned int counter, const bool internal_fields) const;
 
     /**
      * Write the mesh and the particles (positions, ids, properties) to
@@ -175,18 +183,24 @@ namespace veisph
 
     /**
      * Write solution-NNNNN.h5 with parallel HDF5 (one file for all ranks;
-     * ranks without particles take no part) and return its name. Vector
-     * fields are written as vectors, all others as scalar components.
+     * ranks without particles take no part) and return its name. The same
+     * fields as write_output(), through deal.II's writer in single
+     * precision (the id too; the positions in double): vector fields as
+     * vectors, all others as scalar components (a tensor as NAME_xx,
+     * NAME_xy, NAME_yx, NAME_yy). Collective.
      */
     std::string
-    write_hdf5(const std::string &directory, const unsigned int counter) const;
+    write_hdf5(const std::string &directory, const unsigned int counter, const bool internal_fields) const;
 
     /**
      * Write the XDMF index @p file of the HDF5 outputs @p records (time,
-     * .h5 name), each holding all current particles. Call on one rank.
+     * .h5 name), each holding all current particles and the data sets that
+     * write_hdf5() writes with the same @p internal_fields. Call on one
+     * rank.
      */
     void
-    write_xdmf(const std::string &file, const std::vector<std::pair<double, std::string>> &records) const;
+    write_xdmf(const std::string &file, const std::vector<std::pair<double, std::string>> &records,
+               const bool internal_fields) const;
 
     /** Halo traffic of this rank, for performance reports. */
     struct GhostStatistics

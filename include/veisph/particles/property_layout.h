@@ -24,9 +24,29 @@ namespace veisph
    * declarations: the initial values of new particles, the output fields
    * (names, vectors and tensors), what a checkpoint stores and the check
    * that a resumed case needs the same fields.
+   *
+   * The module that declares a field also says whether users see it: a
+   * field is written in the particle output unless it is marked internal
+   * (state of the method, such as a previous value or a gradient kept for
+   * the next step; written with 'Output/Internal fields'). A module can
+   * also declare derived output fields: quantities formed from a
+   * particle's stored fields when the output is written, never stored
+   * (so they do not touch results, checkpoints or state hashes).
    */
   struct PropertyLayout
   {
+    /** Whether a stored field is written in the particle output. */
+    enum class Visibility
+    {
+      /** Always written: a quantity users plot. */
+      output,
+      /** Written only with 'Output/Internal fields = true'; checkpoints store it all the same. */
+      internal
+    };
+
+    /** Writes the values of an output field of one particle from its @p properties (n_properties values). */
+    using Evaluator = std::function<void(const double *properties, double *values)>;
+
     struct Field
     {
       /** The name in output files, checkpoints and state hashes. */
@@ -41,15 +61,57 @@ namespace veisph
        * particle at the given position; empty: zeros.
        */
       std::function<void(const Point2 &, double *)> initial;
+      /** Whether the particle output shows it (see Visibility). */
+      Visibility visibility;
     };
 
-    std::vector<Field> fields;
-    unsigned int       n_properties = 0;
+    /** A quantity of the particle output, derived from the stored fields when the output is written. */
+    struct DerivedField
+    {
+      std::string  name;
+      unsigned int n_components;
+      bool         is_vector;
+      Evaluator    evaluate;
+    };
+
+    /**
+     * One quantity of the particle output (a stored or a derived field):
+     * a vector if is_vector, a 2x2 tensor (xx, xy, yx, yy) if it has four
+     * components and is no vector, otherwise n_components scalars.
+     */
+    struct OutputField
+    {
+      std::string  name;
+      unsigned int n_components;
+      bool         is_vector;
+      Evaluator    evaluate;
+    };
+
+    std::vector<Field>        fields;
+    std::vector<DerivedField> derived_fields;
+    unsigned int              n_properties = 0;
 
     /** Append a field and return its offset. */
     unsigned int
     add(const std::string &name, const unsigned int n_components, const bool is_vector,
-        const std::function<void(const Point2 &, double *)> &initial = {});
+        const std::function<void(const Point2 &, double *)> &initial    = {},
+        const Visibility                                     visibility = Visibility::output);
+
+    /**
+     * Declare a derived output field of @p n_components values that
+     * @p evaluate forms from a particle's properties. It is not stored.
+     */
+    void
+    add_derived(const std::string &name, const unsigned int n_components, const bool is_vector,
+                const Evaluator &evaluate);
+
+    /**
+     * The quantities of the particle output, in order: the stored fields
+     * (without the internal ones unless @p with_internal), then the derived
+     * fields.
+     */
+    std::vector<OutputField>
+    output_fields(const bool with_internal) const;
 
     /** Write the initial values of every field at a particle at @p x into @p properties (n_properties values). */
     void

@@ -57,7 +57,12 @@ namespace veisph
     /**
      * Declare the fields of a viscoelastic scene: the conformation (four
      * components, the model's rest state) and, with extrapolated mirror
-     * stress, the gradients of the four stress components (eight).
+     * stress, the gradients of the four stress components (eight, internal:
+     * not in the particle output unless 'Output/Internal fields'). Also the
+     * derived output fields polymer_stress, tau_p = (1 - beta)/(Re Wi)
+     * f_S(A) in the units of the momentum equation (a 2x2 tensor), and
+     * first_normal_stress_difference, N1 = tau_xx - tau_yy, formed from A
+     * when the output is written.
      */
     void
     declare_fields(PropertyLayout &layout);
