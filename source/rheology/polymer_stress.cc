@@ -44,8 +44,22 @@ namespace veisph
       a[2] = A0[1][0];
       a[3] = A0[1][1];
     });
-    if (extrapolate_stress)
-      stress_gradient_offset = scene_layout.add("stress_gradient", 8, false);
+    if (extrapolate_stress) // the previous step's gradients of Phi, for the mirrors: internal
+      stress_gradient_offset = scene_layout.add("stress_gradient", 8, false, {}, PropertyLayout::Visibility::internal);
+    // what users plot, formed from A when the output is written: tau_p = c_p f_S(A)
+    // (units of the momentum equation) and N1 = tau_xx - tau_yy
+    // (the layout lives as long as this module)
+    scene_layout.add_derived("polymer_stress", 4, false, [this](const double *properties, double *tau) {
+      const SymmetricMatrix2 t = stress(properties + conformation_offset);
+      tau[0]                   = t[0][0];
+      tau[1]                   = t[0][1];
+      tau[2]                   = t[1][0];
+      tau[3]                   = t[1][1];
+    });
+    scene_layout.add_derived("first_normal_stress_difference", 1, false, [this](const double *properties, double *n1) {
+      const SymmetricMatrix2 t = stress(properties + conformation_offset);
+      n1[0]                    = t[0][0] - t[1][1];
+    });
     layout = &scene_layout;
   }
 

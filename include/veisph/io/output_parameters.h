@@ -61,12 +61,17 @@ namespace veisph
     unsigned int n_points = 2;
   };
 
-  /** Subsection Output. */
+  /**
+   * Subsection Output. internal_fields ('Internal fields') also writes the
+   * fields marked internal (PropertyLayout::Visibility) into the particle
+   * output.
+   */
   struct OutputParameters
   {
     std::string    directory         = "veisph-run";
     double         interval          = 0.1;
     bool           write_particles   = true;
+    bool           internal_fields   = false;
     ParticleFormat particle_format   = ParticleFormat::vtu;
     unsigned int   progress_interval = 100;
     Verbosity      verbosity         = Verbosity::normal;
