@@ -22,6 +22,7 @@ namespace veisph
     OutputParameters::declare(prm);
     ParallelParameters::declare(prm);
     CheckpointParameters::declare(prm);
+    TemperatureParameters::declare(prm);
   }
 
 
@@ -41,6 +42,7 @@ namespace veisph
     output.parse(prm, source);
     parallel.parse(prm);
     checkpoint.parse(prm);
+    temperature.parse(prm, source, geometry);
     check_reference_solution(*this);
   }
 } // namespace veisph

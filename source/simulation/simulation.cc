@@ -81,13 +81,19 @@ namespace veisph
     same_laplacian     = prm.discretisation.pressure_laplacian == prm.discretisation.laplacian;
     body_force         = std::make_unique<BodyForce>(prm.physics.body_force);
     shifting           = std::make_unique<Shifting>(communicator, prm.shifting, kernel, dx);
-    time_step          = std::make_unique<TimeStepControl>(communicator, prm.time, h, viscosity,
-                                                  polymer ? polymer->elastic_wave_speed() : 0.0,
-                                                  prm.rheology.conformation_diffusivity);
 
     geometry = prm.geometry.make_geometry(prm.source);
     geometry->check_resolution(kernel.support_radius(), dx);
-    errors = std::make_unique<ReferenceErrors>(communicator, prm.output, prm.physics, *geometry,
+    if (prm.temperature.enable)
+      temperature = std::make_unique<Temperature>(communicator, prm.temperature, prm.physics, *geometry,
+                                                  prm.physics.ale_correction && shifting->enabled(), dx);
+    // the temperature's Laplacian uses the viscous term's stored weights
+    store_laplacian = same_laplacian || temperature;
+    time_step       = std::make_unique<TimeStepControl>(communicator, prm.time, h, viscosity,
+                                                  polymer ? polymer->elastic_wave_speed() : 0.0,
+                                                  prm.rheology.conformation_diffusivity,
+                                                  temperature ? temperature->diffusivity() : 0.0);
+    errors          = std::make_unique<ReferenceErrors>(communicator, prm.output, prm.physics, *geometry,
                                                body_force->constant_value()[0], viscosity, volume);
 
     prepare_output_directory(original_input, used_parameters);
@@ -198,6 +204,9 @@ namespace veisph
     // the polymer
     if (polymer)
       polymer->declare_fields(layout);
+    // the temperature
+    if (temperature)
+      temperature->declare_fields(layout);
   }
 
 
@@ -218,6 +227,8 @@ namespace veisph
     statistics.add_column("wall_seconds", 6, [this]() { return row_wall; });
     if (polymer)
       polymer->declare_statistics(statistics);
+    if (temperature)
+      temperature->declare_statistics(statistics, real);
   }
 
 
@@ -243,8 +254,11 @@ namespace veisph
     if (polymer)
       pcout << ", solvent " << momentum_viscosity << ", "
             << conformation_formulation_names.name(prm.rheology.formulation) << " conformation";
-    pcout << ")\n"
-          << "  time step: "
+    pcout << ")\n";
+    if (temperature)
+      pcout << "  temperature: Ra = " << prm.physics.rayleigh_number << ", Pr = " << prm.physics.prandtl_number
+            << ", diffusivity 1/sqrt(Ra Pr) = " << temperature->diffusivity() << "\n";
+    pcout << "  time step: "
           << time_step->describe_limits(real, layout.n_properties, velocity_offset, *body_force, state.time) << "\n"
           << "  output in " << prm.output.directory << std::endl;
   }

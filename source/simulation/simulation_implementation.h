@@ -32,6 +32,7 @@
 #include <veisph/sph/kernel.h>
 #include <veisph/sph/neighbour_list.h>
 #include <veisph/sph/operators.h>
+#include <veisph/thermal/temperature.h>
 
 #include <memory>
 #include <vector>
@@ -114,13 +115,19 @@ namespace veisph
     /** 8. The conformation update and the polymer force (viscoelastic scenes; nothing otherwise). */
     void
     update_polymer_stress(const double dt);
-    /** 9. u* = u^n + dt [nu lap u^n + polymer force] (+ the ALE term), its ghosts and <div u*>/dt. */
+    /** 9. The temperature update and the buoyancy's mirror pressures (Boussinesq scenes; nothing otherwise). */
+    void
+    update_temperature(const double dt);
+    /**
+     * 10. u* = u^n + dt [nu lap u^n + polymer force + theta^n e_y] (+ the ALE
+     * term), its ghosts and <div u*>/dt.
+     */
     void
     predict_velocity(const double dt);
-    /** 10. The pressure Poisson equation. */
+    /** 11. The pressure Poisson equation. */
     void
     solve_pressure(const double t_new);
-    /** 11. u^{n+1} = u* + dt (f - grad p), r^{n+1}, scattered to the particles. */
+    /** 12. u^{n+1} = u* + dt (f - grad p), r^{n+1}, scattered to the particles. */
     void
     project_and_move(const double dt, const double t_new);
     /** The halo size and traffic of every rank, after the first step (read by benchmarks/performance.py). */
@@ -144,12 +151,16 @@ namespace veisph
     std::unique_ptr<BodyForce> body_force;
     std::unique_ptr<Geometry>  geometry;
     /** The polymer stress of a viscoelastic scene (nullptr: Newtonian). */
-    std::unique_ptr<PolymerStress>   polymer;
+    std::unique_ptr<PolymerStress> polymer;
+    /** The temperature of a Boussinesq scene (nullptr: 'Temperature/Enable = false'). */
+    std::unique_ptr<Temperature>     temperature;
     std::unique_ptr<Shifting>        shifting;
     std::unique_ptr<TimeStepControl> time_step;
     operators::LaplacianType         laplacian_type = operators::LaplacianType::consistent;
     /** Whether the PPE uses the viscous Laplacian's weights (then they are stored per pair). */
     bool same_laplacian = false;
+    /** Whether the viscous Laplacian's weights are stored per pair (the PPE or the temperature uses them). */
+    bool store_laplacian = false;
     /** Whether wall mirrors carry the wall-curvature correction. */
     bool wall_curvature = false;
     /** 'Time/Scheme = verlet': the step uses the pressure gradient of its start. */

@@ -31,9 +31,10 @@ namespace veisph
     compute_shifting(step_size);    // 6. shifting displacement
     compute_viscous_terms();        // 7. lap u^n, grad u^n
     update_polymer_stress(dt);      // 8. conformation, polymer force
-    predict_velocity(dt);           // 9. u*, div u*
-    solve_pressure(t_new);          // 10. pressure Poisson equation
-    project_and_move(dt, t_new);    // 11. u^{n+1}, r^{n+1}
+    update_temperature(dt);         // 9. temperature, buoyancy mirror pressures
+    predict_velocity(dt);           // 10. u*, div u*
+    solve_pressure(t_new);          // 11. pressure Poisson equation
+    project_and_move(dt, t_new);    // 12. u^{n+1}, r^{n+1}
     state.time = t_new;
     ++state.step;
     if (state.step == 1 && parameters.output.verbosity == Verbosity::detailed && !parameters.output.test_mode)
@@ -61,11 +62,15 @@ namespace veisph
   Simulation::Implementation::move_and_sort(const double dt)
   {
     const unsigned int np = layout.n_properties;
-    // the start's acceleration f - grad p^n, which Verlet's positions use
+    // the start's acceleration f (+ theta^n e_y) - grad p^n, which Verlet's positions use
     body_force->set_time(state.time);
-    const auto start_acceleration = [&](const Point2 &x, const double *props) {
+    const unsigned int theta_offset       = temperature ? temperature->temperature_field() : 0;
+    const auto         start_acceleration = [&](const Point2 &x, const double *props) {
       const double *g = props + pressure_gradient_offset;
-      return Vector2(body_force->value(x) - Vector2({g[0], g[1]}));
+      Vector2       a = body_force->value(x) - Vector2({g[0], g[1]});
+      if (temperature)
+        a[1] += props[theta_offset];
+      return a;
     };
     {
       TimerOutput::Scope scope(*timer, "sort and ghosts");
@@ -162,10 +167,10 @@ namespace veisph
   {
     TimerOutput::Scope scope(*timer, "corrections");
     const auto        &d = parameters.discretisation;
-    // The viscous Laplacian's weights are stored only if the PPE uses them;
+    // The viscous Laplacian's weights are stored only if the PPE (or the temperature) uses them;
     // otherwise they are applied to u^n as they are formed, with grad u^n
     // (the ALE term, the polymer update) in the same pass.
-    if (same_laplacian)
+    if (store_laplacian)
       operators::compute_corrections(neighbours, laplacian_type, h, d.morris_regulariser, nullptr, nullptr, nullptr,
                                      d.gradient_weight);
     else
@@ -191,8 +196,8 @@ namespace veisph
   void
   Simulation::Implementation::compute_viscous_terms()
   {
-    // (without the same Laplacian, the corrections' pass formed both)
-    if (!same_laplacian)
+    // (without stored weights, the corrections' pass formed both)
+    if (!store_laplacian)
       return;
     TimerOutput::Scope scope(*timer, "viscous terms");
     candidates.expand_velocity(u_old, u_cand);
@@ -211,6 +216,17 @@ namespace veisph
       return;
     TimerOutput::Scope scope(*timer, "polymer stress");
     polymer->update(dt, state.step, state.time, candidates, neighbours, grad_u, delta_r, *particles, real);
+  }
+
+
+
+  void
+  Simulation::Implementation::update_temperature(const double dt)
+  {
+    if (!temperature)
+      return;
+    TimerOutput::Scope scope(*timer, "temperature");
+    temperature->update(dt, state.time, state.step, candidates, neighbours, delta_r, real);
   }
 
 
@@ -236,6 +252,11 @@ namespace veisph
     operators::divergence(neighbours, u_cand, div_u);
     for (unsigned int i = 0; i < n_local; ++i)
       div_u[i] /= dt;
+    // the buoyancy theta^n e_y is a body force, added in the projection
+    // (u* and its mirrors stay without it): div (theta^n e_y) joins the PPE's right-hand side
+    if (temperature)
+      for (unsigned int i = 0; i < n_local; ++i)
+        div_u[i] += temperature->start_gradient()[i][1];
   }
 
 
@@ -287,8 +308,10 @@ namespace veisph
     unsigned int bad_id = std::numeric_limits<unsigned int>::max();
     for (unsigned int i = 0; i < n_local; ++i)
       {
-        const Vector2 f     = body_force->value(real.position[i]);
-        double       *props = &real.properties[std::size_t(i) * np];
+        Vector2 f = body_force->value(real.position[i]);
+        if (temperature) // the buoyancy theta^n e_y
+          f[1] += temperature->start_temperature()[i];
+        double *props = &real.properties[std::size_t(i) * np];
         // (Verlet: grad p^n is still in the properties; it is replaced by grad p^{n+1} below)
         const Vector2 grad_p_start = start_weight == 0 ?
                                        Vector2() :

@@ -15,13 +15,15 @@
 namespace veisph
 {
   TimeStepControl::TimeStepControl(const MPI_Comm comm, const TimeParameters &parameters, const double h,
-                                   const double viscosity, const double elastic_wave_speed, const double diffusivity)
+                                   const double viscosity, const double elastic_wave_speed, const double diffusivity,
+                                   const double thermal_diffusivity)
     : communicator(comm)
     , parameters(parameters)
     , h(h)
     , viscosity(viscosity)
     , elastic_wave_speed(elastic_wave_speed)
     , diffusivity(diffusivity)
+    , thermal_diffusivity(thermal_diffusivity)
   {}
 
 
@@ -66,6 +68,9 @@ namespace veisph
         if (diffusivity > 0)
           result.push_back({"conformation diffusion", t.viscous_coefficient * h * h / diffusivity});
       }
+    // the explicit temperature diffusion
+    if (thermal_diffusivity > 0)
+      result.push_back({"thermal diffusion", t.viscous_coefficient * h * h / thermal_diffusivity});
     result.push_back({"'Maximum time step'", t.maximum_time_step});
     std::stable_sort(result.begin(), result.end(), [](const Limit &a, const Limit &b) { return a.value < b.value; });
     return result;

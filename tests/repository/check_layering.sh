@@ -6,7 +6,7 @@
 # separable. Usage: check_layering.sh SOURCE_DIRECTORY
 set -u
 cd "$1" || exit 2
-order="core boundary particles io sph pressure rheology simulation"
+order="core boundary particles io sph pressure rheology thermal simulation"
 status=0
 rank_of() { # PART -> position in the order (empty if not a part)
   local i=0

@@ -15,6 +15,7 @@
 #include <veisph/simulation/shifting_parameters.h>
 #include <veisph/simulation/time_parameters.h>
 #include <veisph/sph/discretisation_parameters.h>
+#include <veisph/thermal/temperature_parameters.h>
 
 #include <string>
 
@@ -49,6 +50,7 @@ namespace veisph
     OutputParameters         output;
     ParallelParameters       parallel;
     CheckpointParameters     checkpoint;
+    TemperatureParameters    temperature;
 
     /** Name of the input (file name or "<default case>") for messages. */
     std::string source = "<input>";

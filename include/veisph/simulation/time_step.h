@@ -27,9 +27,10 @@ namespace veisph
   /**
    * The explicit time-step limits (subsection Time):
    * dt = min(C_cfl h / max|u|, C_visc h^2 / nu, C_f sqrt(h / max|f|),
-   *          C_el h / c_e, C_visc h^2 / kappa, dt_max),
+   *          C_el h / c_e, C_visc h^2 / kappa, C_visc h^2 / kappa_T, dt_max),
    * with nu = 1/Re, c_e the elastic shear-wave speed of a viscoelastic
-   * scene and kappa its conformation diffusivity, then clipped to land on
+   * scene, kappa its conformation diffusivity and kappa_T = 1/sqrt(Ra Pr)
+   * the thermal diffusivity of a scene with temperature, then clipped to land on
    * the next output time and the end time.
    */
   class TimeStepControl
@@ -39,9 +40,10 @@ namespace veisph
      * @param viscosity the total kinematic viscosity 1/Re
      * @param elastic_wave_speed c_e (0: a Newtonian scene, no elastic limit)
      * @param diffusivity the conformation diffusivity kappa (0: none)
+     * @param thermal_diffusivity kappa_T (0: no temperature, no thermal limit)
      */
     TimeStepControl(const MPI_Comm comm, const TimeParameters &parameters, const double h, const double viscosity,
-                    const double elastic_wave_speed, const double diffusivity);
+                    const double elastic_wave_speed, const double diffusivity, const double thermal_diffusivity = 0);
 
     /**
      * The step from @p time for the owned particles of @p real (velocity
@@ -90,6 +92,7 @@ namespace veisph
     double         viscosity;
     double         elastic_wave_speed;
     double         diffusivity;
+    double         thermal_diffusivity;
   };
 } // namespace veisph
 

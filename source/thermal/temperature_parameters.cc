@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// Copyright (C) 2026 the veisph authors
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <veisph/boundary/geometry_parameters.h>
+#include <veisph/core/expression.h>
+#include <veisph/core/input_error.h>
+#include <veisph/thermal/temperature_parameters.h>
+
+namespace veisph
+{
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+
+  void
+  TemperatureParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Temperature");
+    {
+      prm.declare_entry("Enable", "false", Patterns::Bool(),
+                        "Solve the temperature equation d theta/dt - u_s . grad theta = 1/sqrt(Ra Pr) lap theta "
+                        "with the buoyancy theta e_y in the momentum equation (Ra and Pr of subsection Physics). "
+                        "false: the scene has no temperature field.");
+      prm.declare_entry("Initial temperature", "0", Patterns::Anything(),
+                        "Initial temperature theta as an expression of x, y.");
+      prm.declare_entry("Patch temperatures", "adiabatic; adiabatic; adiabatic; adiabatic", Patterns::Anything(),
+                        "Thermal condition of each patch of subsection Geometry, in the order of 'Patch types', "
+                        "separated by ';': a fixed wall temperature as an expression of x, y, t (mirror "
+                        "temperature 2 theta_w - theta), or 'adiabatic' (zero normal flux, the mirror copies the "
+                        "temperature). The entries of periodic patches are not used; circles are adiabatic.");
+    }
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  TemperatureParameters::parse(ParameterHandler &prm, const std::string &source, const GeometryParameters &geometry)
+  {
+    prm.enter_subsection("Temperature");
+    enable                                 = prm.get_bool("Enable");
+    initial_temperature                    = prm.get("Initial temperature");
+    const std::vector<std::string> entries = dealii::Utilities::split_string_list(prm.get("Patch temperatures"), ';');
+    prm.leave_subsection();
+    patch_temperatures.clear();
+    if (!enable)
+      return;
+    check_expression(initial_temperature, 1, source, "Temperature", "Initial temperature");
+    const unsigned int n_patches = geometry.patch_types.size();
+    if (entries.size() != n_patches)
+      input_error(source, "Temperature", "Patch temperatures",
+                  "has " + std::to_string(entries.size()) + " entries for " + std::to_string(n_patches) +
+                    " patches of 'Geometry/Patch types'; give one per patch, separated by ';' (an expression "
+                    "of x, y, t, or adiabatic)");
+    patch_temperatures.resize(n_patches);
+    for (unsigned int k = 0; k < n_patches; ++k)
+      {
+        if (geometry.patch_types[k] != PatchType::wall || entries[k] == "adiabatic")
+          continue;
+        check_expression(entries[k], 1, source, "Temperature", "Patch temperatures",
+                         " of patch " + std::to_string(k + 1) + " (or the word adiabatic)");
+        patch_temperatures[k] = entries[k];
+      }
+  }
+} // namespace veisph

@@ -1,0 +1,24 @@
+# SPDX-License-Identifier: LGPL-2.1-or-later
+# Verification of the temperature equation: transient conduction between two walls at 30
+# particles across the gap (conduction.prm, Ra = 100, Pr = 1, to t = 1) against the series
+# solution, on 1 and 2 ranks, through the study's driver (benchmarks/temperature_conduction.py;
+# doc/benchmarks.md, "Temperature: transient conduction"). Under 2 s each.
+# - conduction: the sudden start (theta = 0, top wall at 1 from t = 0), relative L2 error at
+#   t = 0.5 and 1. Measured 1.13e-3 and 5.9e-4 (the start's discontinuity dominates before:
+#   5.9e-3 at t = 0.1): bound 1.4e-3. max |u| from t = 0.1 on (the stable stratification must
+#   stay at rest; the sudden start gives 2.5e-3 in its first steps): measured 3.2e-5, bound 1e-4.
+#   A buoyancy put into u* instead of the projection gives 3e-3 throughout.
+# - conduction_smooth: started from the series at t = 0.1, errors at t = 0.2, 0.5 and 1.
+#   Measured 1.05e-3, 6.6e-4, 3.9e-4: bound 1.3e-3.
+FOREACH(_ranks 1 2)
+  ADD_TEST(NAME temperature/conduction.mpirun=${_ranks}
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/benchmarks/temperature_conduction.py
+            --binary $<TARGET_FILE:veisph> --resolutions 30 --ranks ${_ranks} --no-csv --times 0.5,1.0
+            --error-bound 1.4e-3 --speed-bound 1e-4)
+  ADD_TEST(NAME temperature/conduction_smooth.mpirun=${_ranks}
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/benchmarks/temperature_conduction.py
+            --binary $<TARGET_FILE:veisph> --resolutions 30 --ranks ${_ranks} --no-csv --start-time 0.1
+            --times 0.2,0.5,1.0 --error-bound 1.3e-3 --speed-bound 1e-4)
+  SET_TESTS_PROPERTIES(temperature/conduction.mpirun=${_ranks} temperature/conduction_smooth.mpirun=${_ranks}
+                       PROPERTIES LABELS "temperature" TIMEOUT 600)
+ENDFOREACH()
