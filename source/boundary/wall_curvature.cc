@@ -8,7 +8,7 @@ namespace veisph
   void
   correct_wall_mirrors(const RealParticles &real, const unsigned int n_properties,
                        const unsigned int pressure_gradient_offset, const BodyForce &force, const double viscosity,
-                       CandidateSet &candidates)
+                       CandidateSet &candidates, const bool buoyancy, const unsigned int temperature_offset)
   {
     for (unsigned int c = candidates.n_real; c < candidates.size(); ++c)
       if (candidates.kind[c] == CandidateKind::wall_mirror)
@@ -19,9 +19,11 @@ namespace veisph
           const Vector2      tang({n[1], -n[0]});
           const double       d  = 0.5 * (x - candidates.position[c]).norm();
           const double      *gp = &real.properties[std::size_t(src) * n_properties + pressure_gradient_offset];
-          const Vector2      f  = force.value(x);
-          const Vector2      g({gp[0] - f[0], gp[1] - f[1]});
-          const double       curv = (g * tang) / viscosity;
+          Vector2            f  = force.value(x);
+          if (buoyancy)
+            f[1] += real.properties[std::size_t(src) * n_properties + temperature_offset];
+          const Vector2 g({gp[0] - f[0], gp[1] - f[1]});
+          const double  curv = (g * tang) / viscosity;
           candidates.velocity_offset[c] += (curv * d * d) * tang;
         }
   }

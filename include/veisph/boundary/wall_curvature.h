@@ -23,12 +23,15 @@ namespace veisph
    * viscoelastic fluid @p viscosity is the total 1/Re: in steady shear the
    * polymer shear stress adds (1 - beta)/Re to the solvent's beta/Re (exact
    * for Oldroyd-B); feeding back the lagged polymer force instead was
-   * unstable. @p force must be set to the mirrors' time.
+   * unstable. @p force must be set to the mirrors' time. With
+   * @p buoyancy (a scene with temperature) f includes the parent's
+   * theta e_y, theta at @p temperature_offset of the properties.
    */
   void
   correct_wall_mirrors(const RealParticles &real, const unsigned int n_properties,
                        const unsigned int pressure_gradient_offset, const BodyForce &force, const double viscosity,
-                       CandidateSet &candidates);
+                       CandidateSet &candidates, const bool buoyancy = false,
+                       const unsigned int temperature_offset = 0);
 } // namespace veisph
 
 #endif
