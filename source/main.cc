@@ -199,21 +199,6 @@ namespace
     if (!line.overrides.empty())
       original += "\n";
   }
-
-
-
-  /** The message of an error found before the run: deal.II's report without its boilerplate. */
-  std::string
-  setup_error_message(const std::exception &e)
-  {
-    if (const auto *deal = dynamic_cast<const dealii::ExceptionBase *>(&e))
-      {
-        std::ostringstream info;
-        deal->print_info(info);
-        return dealii::Utilities::trim(info.str());
-      }
-    return e.what();
-  }
 } // namespace
 
 
@@ -265,7 +250,7 @@ main(int argc, char **argv)
   catch (const std::exception &e)
     {
       if (rank == 0)
-        std::cerr << "\nveisph: error\n" << setup_error_message(e) << std::endl;
+        std::cerr << "\nveisph: error\n" << veisph::plain_message(e) << std::endl;
       return 1;
     }
 

@@ -32,13 +32,7 @@ namespace veisph
             reason += " in <" + dealii::Utilities::trim(formula[1].str()) + ">";
           return reason;
         }
-      if (const auto *deal = dynamic_cast<const dealii::ExceptionBase *>(&e))
-        {
-          std::ostringstream info;
-          deal->print_info(info);
-          return dealii::Utilities::trim(info.str());
-        }
-      return e.what();
+      return plain_message(e);
     }
   } // namespace
 

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // Copyright (C) 2026 the veisph authors
 
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/utilities.h>
+
 #include <veisph/core/input_error.h>
 
 #include <cmath>
 #include <map>
+#include <sstream>
 
 namespace veisph
 {
@@ -55,5 +59,19 @@ namespace veisph
   {
     if (!(value > 0) || !std::isfinite(value))
       input_error(source, subsection, entry, "the value " + std::to_string(value) + " is not allowed; it must be > 0");
+  }
+
+
+
+  std::string
+  plain_message(const std::exception &e)
+  {
+    if (const auto *deal = dynamic_cast<const dealii::ExceptionBase *>(&e))
+      {
+        std::ostringstream info;
+        deal->print_info(info);
+        return dealii::Utilities::trim(info.str());
+      }
+    return e.what();
   }
 } // namespace veisph

@@ -93,11 +93,19 @@ namespace veisph
   SymmetricMatrix2
   PolymerStress::stress(const double *a) const
   {
+    return polymer_coefficient * rheology.model.strain_function(conformation_of(a));
+  }
+
+
+
+  SymmetricMatrix2
+  PolymerStress::conformation_of(const double *a)
+  {
     SymmetricMatrix2 A;
     A[0][0] = a[0];
     A[0][1] = a[1];
     A[1][1] = a[3];
-    return polymer_coefficient * rheology.model.strain_function(A);
+    return A;
   }
 
 
@@ -105,12 +113,7 @@ namespace veisph
   SymmetricMatrix2
   PolymerStress::conformation_at(const RealParticles &real, const unsigned int i) const
   {
-    const double    *a = &real.properties[std::size_t(i) * layout->n_properties + conformation_offset];
-    SymmetricMatrix2 A;
-    A[0][0] = a[0];
-    A[0][1] = a[1];
-    A[1][1] = a[3];
-    return A;
+    return conformation_of(&real.properties[std::size_t(i) * layout->n_properties + conformation_offset]);
   }
 
 

@@ -52,6 +52,14 @@ namespace veisph
   /** Where the entry @p path was set (see remember_entry_location()); empty if nowhere. */
   std::string
   entry_location(const std::string &path);
+
+  /**
+   * The message of @p e for the user: for a deal.II exception its
+   * description without the report's boilerplate (file, line, violated
+   * condition, stack trace), else what().
+   */
+  std::string
+  plain_message(const std::exception &e);
 } // namespace veisph
 
 #endif

@@ -145,6 +145,10 @@ namespace veisph
     void
     expand_stress(const RealParticles &real, const CandidateSet &candidates);
 
+    /** A from its four stored components @p a (xx, xy, yx, yy). */
+    static SymmetricMatrix2
+    conformation_of(const double *a);
+
     /** A of real particle @p i, from its properties. */
     SymmetricMatrix2
     conformation_at(const RealParticles &real, const unsigned int i) const;
