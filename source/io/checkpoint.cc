@@ -88,6 +88,13 @@ namespace veisph
       out << "pvd_records " << pvd_records.size() << '\n';
       for (const auto &r : pvd_records)
         out << hex(r.first) << ' ' << r.second << '\n';
+      // (optional on reading: checkpoints of scenes without such state have none)
+      if (!scalars.empty())
+        {
+          out << "scalars " << scalars.size() << '\n';
+          for (const auto &v : scalars)
+            out << v.first << ' ' << hex(v.second) << '\n';
+        }
       out << "end\n";
       return out.str();
     }
@@ -170,6 +177,10 @@ namespace veisph
       read_list("pvd_records", [&](const std::string &a, const std::string &b) {
         s.pvd_records.emplace_back(std::strtod(a.c_str(), nullptr), b);
       });
+      if (in.peek() == 's')
+        read_list("scalars", [&](const std::string &a, const std::string &b) {
+          s.scalars.emplace_back(a, std::strtod(b.c_str(), nullptr));
+        });
       if (!(in >> line) || line != "end")
         fail("missing 'end'");
       return s;

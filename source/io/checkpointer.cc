@@ -11,6 +11,7 @@
 #include <veisph/io/statistics_table.h>
 #include <veisph/particles/particle_system.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -79,6 +80,8 @@ namespace veisph
         state.particle_spacing     = run.dx;
         state.fields               = run.layout.signature();
         state.pvd_records          = run.output.records;
+        for (const auto &v : run.scalars)
+          state.scalars.emplace_back(v.first, *v.second);
         write_atomically(tmp + "/state.txt", state.to_text());
         std::filesystem::copy_file(directory + "/used.prm", tmp + "/used.prm",
                                    std::filesystem::copy_options::overwrite_existing);
@@ -92,6 +95,34 @@ namespace veisph
     last_checkpoint_wall = wall_clock.wall_time();
     if (!test_mode)
       pcout << "checkpoint written: " << final_name << std::endl;
+  }
+
+
+
+  void
+  Checkpointer::restore_scalars(const checkpoint::State &state, const std::string &chosen, const std::string &source,
+                                Run &run)
+  {
+    const auto names = [](const auto &list) {
+      std::string out;
+      for (const auto &v : list)
+        out += (out.empty() ? "" : ", ") + v.first;
+      return out.empty() ? std::string("none") : out;
+    };
+    AssertThrow(state.scalars.size() == run.scalars.size(),
+                ExcMessage("Cannot resume from " + chosen + ": it stores the run state " + names(state.scalars) +
+                           " but " + source + " needs " + names(run.scalars) +
+                           " (e.g. a case with 'Flow rate control' and one without); resume with the case that "
+                           "wrote it."));
+    for (auto &v : run.scalars)
+      {
+        const auto found =
+          std::find_if(state.scalars.begin(), state.scalars.end(), [&](const auto &w) { return w.first == v.first; });
+        AssertThrow(found != state.scalars.end(),
+                    ExcMessage("Cannot resume from " + chosen + ": it stores no " + v.first + " (it stores " +
+                               names(state.scalars) + "); resume with the case that wrote it."));
+        *v.second = found->second;
+      }
   }
 
 
@@ -158,7 +189,8 @@ namespace veisph
     s.n_structure_rebuilds    = state.n_structure_rebuilds;
     s.wall_offset             = state.wall_seconds;
     run.output.records        = state.pvd_records;
-    last_checkpoint_step      = s.step;
+    restore_scalars(state, chosen, source, run);
+    last_checkpoint_step = s.step;
 
     if (rank == 0)
       error = continue_tables(chosen, state.statistics_bytes, state.errors_bytes, run);

@@ -14,6 +14,7 @@ namespace veisph
     TimeParameters::declare(prm);
     DiscretisationParameters::declare(prm);
     PhysicsParameters::declare(prm);
+    FlowRateParameters::declare(prm);
     RheologyParameters::declare(prm);
     InitialConditions::declare(prm);
     GeometryParameters::declare(prm);
@@ -34,6 +35,7 @@ namespace veisph
     time.parse(prm, source);
     discretisation.parse(prm, source);
     physics.parse(prm, source);
+    flow_rate.parse(prm, source);
     rheology.parse(prm, source, physics);
     initial_conditions.parse(prm, source);
     geometry.parse(prm, source);

@@ -104,6 +104,8 @@ namespace veisph
     std::string                   why;
     if (!prm.geometry.circles.empty())
       why = "the case has circles";
+    if (why.empty() && prm.flow_rate.enabled())
+      why = "'Flow rate control' adds a force that changes in time";
     if (solution == ReferenceSolution::taylor_green)
       {
         const std::string what = "Taylor-Green vortices of a Newtonian fluid in a doubly periodic box";

@@ -84,6 +84,8 @@ namespace veisph
 
     geometry = prm.geometry.make_geometry(prm.source);
     geometry->check_resolution(kernel.support_radius(), dx);
+    if (prm.flow_rate.enabled())
+      flow_rate = std::make_unique<FlowRateControl>(communicator, prm.flow_rate, *geometry, volume, prm.source);
     if (prm.temperature.enable)
       temperature = std::make_unique<Temperature>(communicator, prm.temperature, prm.physics, *geometry,
                                                   prm.physics.ale_correction && shifting->enabled(), dx);
@@ -141,6 +143,13 @@ namespace veisph
 
     particles->sort();
     particles->gather(real);
+    if (flow_rate)
+      {
+        // (a resumed run has its controller's state from the checkpoint)
+        if (!state.resumed)
+          flow_rate->start(real, layout.n_properties, velocity_offset);
+        body_force->set_control(flow_rate->force());
+      }
     print_header();
     // a resumed run keeps the partition it was saved with (same rank count)
     if (!state.resumed)
@@ -238,6 +247,8 @@ namespace veisph
       polymer->declare_statistics(statistics);
     if (surface_forces)
       surface_forces->declare_statistics(statistics);
+    if (flow_rate)
+      flow_rate->declare_statistics(statistics);
     if (temperature)
       temperature->declare_statistics(statistics, real);
   }
@@ -279,7 +290,11 @@ namespace veisph
   Checkpointer::Run
   Simulation::Implementation::checkpoint_run()
   {
-    return Checkpointer::Run{state, *particles, layout, statistics, *errors, output, dx};
+    return Checkpointer::Run{
+      state,   *particles,
+      layout,  statistics,
+      *errors, output,
+      dx,      flow_rate ? flow_rate->checkpoint_scalars() : std::vector<std::pair<std::string, double *>>()};
   }
 
 

@@ -14,6 +14,7 @@
 
 #include <veisph/boundary/body_force.h>
 #include <veisph/boundary/candidates.h>
+#include <veisph/boundary/flow_rate_control.h>
 #include <veisph/boundary/geometry.h>
 #include <veisph/core/run_failure.h>
 #include <veisph/core/run_state.h>
@@ -150,7 +151,9 @@ namespace veisph
     /** dx, h, V = dx^2; viscosity: the total 1/Re; momentum_viscosity: the predictor's. */
     double                     dx = 0, h = 0, volume = 0, viscosity = 0, momentum_viscosity = 0;
     std::unique_ptr<BodyForce> body_force;
-    std::unique_ptr<Geometry>  geometry;
+    /** The force that holds the mean velocity ('Flow rate control'; nullptr: none). */
+    std::unique_ptr<FlowRateControl> flow_rate;
+    std::unique_ptr<Geometry>        geometry;
     /** The polymer stress of a viscoelastic scene (nullptr: Newtonian). */
     std::unique_ptr<PolymerStress> polymer;
     /** The temperature of a Boussinesq scene (nullptr: 'Temperature/Enable = false'). */

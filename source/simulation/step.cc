@@ -307,6 +307,8 @@ namespace veisph
     operators::gradient(neighbours, p_cand, grad_p);
     body_force->set_time(t_new);
     unsigned int bad_id = std::numeric_limits<unsigned int>::max();
+    // the flow-rate control's sum of the controlled velocity component
+    double flow_sum = 0;
     for (unsigned int i = 0; i < n_local; ++i)
       {
         Vector2 f = body_force->value(real.position[i]);
@@ -321,6 +323,8 @@ namespace veisph
         const Vector2 u_new = u_star[i] + dt * (f - (1 - start_weight) * grad_p[i] - start_weight * grad_p_start);
         if (!(std::isfinite(u_new[0]) && std::isfinite(u_new[1]) && std::isfinite(pressure[i])))
           bad_id = std::min(bad_id, real.id[i]);
+        if (flow_rate)
+          flow_sum += u_new[flow_rate->direction()];
         real.position[i] = x_old[i] + 0.5 * dt * (u_old[i] + u_new) + delta_r[i];
         // stored wrapped, as the particle handler holds it, so that a run
         // resumed from a checkpoint continues from identical numbers
@@ -340,6 +344,12 @@ namespace veisph
     if (bad_id != std::numeric_limits<unsigned int>::max())
       throw RunFailure("Non-finite velocity or pressure at step " + std::to_string(state.step + 1) +
                        ", t = " + std::to_string(t_new) + ", first at particle id " + std::to_string(bad_id) + ".");
+    // (after the last check of the step: a failed step leaves the controller as it was)
+    if (flow_rate)
+      {
+        flow_rate->update(flow_sum, dt, t_new);
+        body_force->set_control(flow_rate->force());
+      }
     real.position.resize(n_local);
     real.properties.resize(std::size_t(n_local) * np);
     real.n_ghost = 0;

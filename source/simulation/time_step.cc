@@ -45,7 +45,7 @@ namespace veisph
           }
       }
     if (force.is_constant())
-      fmax = force.constant_value().norm_square();
+      fmax = force.value(Point2()).norm_square();
     return {std::sqrt(dealii::Utilities::MPI::max(umax, communicator)),
             std::sqrt(dealii::Utilities::MPI::max(fmax, communicator))};
   }

@@ -17,6 +17,7 @@ namespace veisph
    * The body force f(x, y, t) of 'Physics/Body force'. An expression that
    * names none of x, y, t is a constant and is evaluated once; otherwise
    * value() evaluates the expressions at the time of the last set_time().
+   * A control force (set_control()) is added to either.
    */
   class BodyForce
   {
@@ -31,7 +32,7 @@ namespace veisph
       return constant;
     }
 
-    /** f of a constant force (its value at the origin at t = 0 otherwise). */
+    /** f of a constant expression (its value at the origin at t = 0 otherwise), without the control force. */
     const Vector2 &
     constant_value() const
     {
@@ -45,19 +46,30 @@ namespace veisph
       function->set_time(t);
     }
 
-    /** f at @p x. */
+    /** A uniform force added to the expression's from now on ('Flow rate control'). */
+    void
+    set_control(const Vector2 &f)
+    {
+      controlled = true;
+      control    = f;
+    }
+
+    /** f at @p x (with the control force, if any). */
     Vector2
     value(const Point2 &x) const
     {
-      if (constant)
-        return constant_force;
-      return Vector2({function->value(x, 0), function->value(x, 1)});
+      Vector2 f = constant ? constant_force : Vector2({function->value(x, 0), function->value(x, 1)});
+      if (controlled)
+        f += control;
+      return f;
     }
 
   private:
     std::unique_ptr<dealii::FunctionParser<dim>> function;
     bool                                         constant = false;
     Vector2                                      constant_force;
+    bool                                         controlled = false;
+    Vector2                                      control;
   };
 } // namespace veisph
 

@@ -43,6 +43,8 @@ namespace veisph
       std::vector<std::pair<std::string, unsigned int>> fields;
       /** (time, file) records of solution.pvd. */
       std::vector<std::pair<double, std::string>> pvd_records;
+      /** Named scalars of the modules that keep a state between steps (e.g. the flow-rate control). */
+      std::vector<std::pair<std::string, double>> scalars;
 
       /** The state as text (doubles in hexadecimal, so exactly). */
       std::string

@@ -9,10 +9,13 @@
 #include <deal.II/base/timer.h>
 
 #include <veisph/core/run_state.h>
+#include <veisph/io/checkpoint.h>
 #include <veisph/io/checkpoint_parameters.h>
 
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace veisph
 {
@@ -44,6 +47,8 @@ namespace veisph
       OutputWriter         &output;
       /** The particle spacing of the case. */
       double dx;
+      /** Named scalars of the modules' state, written and restored by name. */
+      std::vector<std::pair<std::string, double *>> scalars;
     };
 
     Checkpointer(const MPI_Comm comm, const CheckpointParameters &parameters, const std::string &output_directory,
@@ -95,6 +100,10 @@ namespace veisph
     std::string
     continue_tables(const std::string &chosen, const std::uintmax_t statistics_bytes, const std::uintmax_t errors_bytes,
                     Run &run) const;
+
+    /** Restore the named scalars of @p run from @p state (the checkpoint @p chosen); throws if they differ. */
+    static void
+    restore_scalars(const checkpoint::State &state, const std::string &chosen, const std::string &source, Run &run);
 
     MPI_Comm             communicator;
     unsigned int         rank;

@@ -4,6 +4,7 @@
 #ifndef veisph_simulation_parameters_h
 #define veisph_simulation_parameters_h
 
+#include <veisph/boundary/flow_rate_control.h>
 #include <veisph/boundary/geometry_parameters.h>
 #include <veisph/core/physics_parameters.h>
 #include <veisph/io/checkpoint_parameters.h>
@@ -41,6 +42,8 @@ namespace veisph
     DiscretisationParameters discretisation;
     /** The flow entries of subsection Physics. */
     PhysicsParameters physics;
+    /** Subsection 'Flow rate control'. */
+    FlowRateParameters flow_rate;
     /** The constitutive model's entries of subsection Physics. */
     RheologyParameters       rheology;
     InitialConditions        initial_conditions;
