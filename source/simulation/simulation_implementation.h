@@ -14,7 +14,6 @@
 
 #include <veisph/boundary/body_force.h>
 #include <veisph/boundary/candidates.h>
-#include <veisph/boundary/flow_rate_control.h>
 #include <veisph/boundary/geometry.h>
 #include <veisph/core/run_failure.h>
 #include <veisph/core/run_state.h>
@@ -25,6 +24,7 @@
 #include <veisph/particles/particle_system.h>
 #include <veisph/pressure/pressure_solver.h>
 #include <veisph/rheology/polymer_stress.h>
+#include <veisph/simulation/flow_rate_control.h>
 #include <veisph/simulation/parameters.h>
 #include <veisph/simulation/probes.h>
 #include <veisph/simulation/shifting.h>

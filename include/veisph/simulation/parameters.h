@@ -4,7 +4,6 @@
 #ifndef veisph_simulation_parameters_h
 #define veisph_simulation_parameters_h
 
-#include <veisph/boundary/flow_rate_control.h>
 #include <veisph/boundary/geometry_parameters.h>
 #include <veisph/core/physics_parameters.h>
 #include <veisph/io/checkpoint_parameters.h>
@@ -12,6 +11,7 @@
 #include <veisph/particles/parallel_parameters.h>
 #include <veisph/pressure/pressure_solver_parameters.h>
 #include <veisph/rheology/rheology_parameters.h>
+#include <veisph/simulation/flow_rate_control.h>
 #include <veisph/simulation/initial_conditions.h>
 #include <veisph/simulation/shifting_parameters.h>
 #include <veisph/simulation/time_parameters.h>

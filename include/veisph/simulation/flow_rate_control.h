@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // Copyright (C) 2026 the veisph authors
 
-#ifndef veisph_boundary_flow_rate_control_h
-#define veisph_boundary_flow_rate_control_h
+#ifndef veisph_simulation_flow_rate_control_h
+#define veisph_simulation_flow_rate_control_h
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/mpi.h>

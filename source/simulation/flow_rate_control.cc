@@ -4,11 +4,11 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
-#include <veisph/boundary/flow_rate_control.h>
 #include <veisph/boundary/geometry.h>
 #include <veisph/core/expression.h>
 #include <veisph/core/input_error.h>
 #include <veisph/io/statistics_table.h>
+#include <veisph/simulation/flow_rate_control.h>
 
 #include <cmath>
 
