@@ -91,7 +91,7 @@ namespace veisph
               const Vector2 uw({-circle.omega * R * radial[1], circle.omega * R * radial[0]});
               const Vector2 n = circle.radius > 0 ? radial : -radial;
               candidates.add_derived(c, xm, CandidateKind::circle_mirror, minus_id, 2 * uw, force(foot) * (xm - x), n,
-                                     2001 + k);
+                                     circle_code + k);
             }
         }
     }

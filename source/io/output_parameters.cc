@@ -115,6 +115,10 @@ namespace veisph
         "Straight lines along which lines.csv records the same fields at every output time (see "
         "'Interval'), as 'x0, y0, x1, y1, n; ...': n >= 2 evenly spaced points from (x0, y0) to "
         "(x1, y1), both included; empty: none. Points outside the fluid (and its boundary) are written as nan.");
+      prm.declare_entry("Wall forces", "false", Patterns::Bool(),
+                        "Add the force the fluid exerts on every wall patch to statistics.csv: wallK_force_x, "
+                        "wallK_force_y and wallK_shear (along the patch from its first to its second node), each "
+                        "with its pressure, solvent and polymer parts (doc/output.md).");
       prm.declare_entry("Reference solution", "none", Patterns::Selection(reference_solution_names.pattern()),
                         "Analytic solution to compare with at every output time (errors.csv): 'taylor green' (unit "
                         "periodic box), 'poiseuille' (Newtonian start-up between the bottom and top walls, driven "
@@ -148,6 +152,7 @@ namespace veisph
     error_bound                  = prm.get_double("Error bound");
     test_mode                    = prm.get_bool("Test mode");
     probe_interval               = prm.get_double("Probe interval");
+    wall_forces                  = prm.get_bool("Wall forces");
     const std::string probe_text = prm.get("Probe points"), line_text = prm.get("Sample lines");
     prm.leave_subsection();
     probe_points.clear();

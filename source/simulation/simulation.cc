@@ -101,10 +101,11 @@ namespace veisph
     Probes::check_points(prm.output, *geometry, prm.source);
     prepare_output_directory(original_input, used_parameters);
     declare_fields();
-    if (!prm.geometry.circles.empty())
-      surface_forces =
-        std::make_unique<SurfaceForces>(communicator, *geometry, kernel, volume, dx, velocity_offset, pressure_offset,
-                                        polymer ? prm.physics.viscosity_ratio * viscosity : viscosity, polymer.get());
+    if (!prm.geometry.circles.empty() || prm.output.wall_forces)
+      surface_forces = std::make_unique<SurfaceForces>(communicator, *geometry, kernel, volume, dx, velocity_offset,
+                                                       pressure_offset,
+                                                       polymer ? prm.physics.viscosity_ratio * viscosity : viscosity,
+                                                       polymer.get(), prm.output.wall_forces);
     declare_statistics();
     probes = std::make_unique<Probes>(communicator, prm.output, *geometry, kernel, volume, velocity_offset,
                                       pressure_offset, polymer.get(), prm.source);
@@ -214,7 +215,8 @@ namespace veisph
       previous_pressure_offset = layout.add("previous_pressure", 1, false, {}, PropertyLayout::Visibility::internal);
     // the wall-curvature correction and the Verlet step (internal: the gradient of the step before)
     neighbours.set_single_precision(prm.discretisation.single_precision_weights);
-    wall_curvature          = prm.discretisation.wall_curvature_correction && prm.geometry.has_walls();
+    wall_curvature = prm.discretisation.wall_curvature_correction &&
+                     (prm.geometry.has_walls() || !prm.geometry.circles.empty());
     verlet                  = prm.time.scheme == TimeScheme::verlet;
     store_pressure_gradient = wall_curvature || verlet;
     if (store_pressure_gradient)
@@ -317,7 +319,7 @@ namespace veisph
     if (surface_forces)
       {
         TimerOutput::Scope scope(*timer, "surface forces");
-        surface_forces->compute(real, layout.n_properties);
+        surface_forces->compute(real, layout.n_properties, state.time);
       }
     statistics.write_row();
     if (probes->enabled())

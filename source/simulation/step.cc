@@ -143,8 +143,9 @@ namespace veisph
     mirrors::add_mirrors(
       *geometry, support, t, [&](const Point2 &x) { return body_force->value(x); }, candidates);
     if (wall_curvature)
-      correct_wall_mirrors(real, layout.n_properties, pressure_gradient_offset, *body_force, viscosity, candidates,
-                           temperature != nullptr, temperature ? temperature->temperature_field() : 0);
+      correct_wall_mirrors(real, layout.n_properties, pressure_gradient_offset, *body_force, viscosity,
+                           geometry->get_circles(), candidates, temperature != nullptr,
+                           temperature ? temperature->temperature_field() : 0);
     Point2 lo, hi;
     if (candidates.owned_bounding_box(support, lo, hi))
       mirrors::add_periodic_images(*geometry, lo, hi, candidates);

@@ -13,7 +13,10 @@
 #   - the control force, averaged over t in [1.5, 2], is the steady pressure gradient 12 U/(Re W^2)
 #     to 0.5% (measured -0.139% at dx = 1/20, -0.049% at 1/40);
 #   - the velocity profile against 6 U y (1 - y): relative L2 within 2e-3 (measured 1.54e-3 at
-#     1/20, 5.43e-4 at 1/40).
+#     1/20, 5.43e-4 at 1/40);
+#   - 'Output/Wall forces': the shear force on each wall, 6 U/(Re W) per unit length, to 0.5%
+#     (measured -0.16% at 1/20), and the two walls' forces balance the driving force (control
+#     force times the area) to 0.2% (measured 0.02%).
 import csv, math, os, shutil, subprocess, sys, tempfile
 import numpy as np
 
@@ -26,7 +29,7 @@ work = tempfile.mkdtemp(prefix="veisph-flow-rate-")
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 out = os.path.join(work, "run")
 subprocess.run(["mpirun", "--oversubscribe", "-np", nranks, binary, case, "--set", "Output/Directory=" + out,
-                "--set", "Discretisation/Particle spacing=" + spacing], check=True, env=env, stdout=subprocess.DEVNULL)
+                "--set", "Discretisation/Particle spacing=" + spacing, "--set", "Output/Wall forces=true"], check=True, env=env, stdout=subprocess.DEVNULL)
 failures = []
 
 
@@ -51,6 +54,13 @@ check("the mean velocity approaches U at the controller's rate",
       0.9 * math.exp(-t[i] / 0.1) <= 1 - mean[i] <= 1.15 * math.exp(-t[i] / 0.1))
 check("the mean velocity holds U to 1e-5 at the end", abs(mean[-1] - 1) <= 1e-5)
 check("the control force is the steady pressure gradient to 0.5%", abs(f_mean / 12 - 1) <= 5e-3)
+bottom, top = float(rows[-1]["wall1_force_x"]), float(rows[-1]["wall3_force_x"])
+print("  wall forces along x at t = %g: bottom %.5f (%+.3f%%), top %.5f; shear along the patches %.5f, %.5f"
+      % (t[-1], bottom, 100 * (bottom / 6 - 1), top, float(rows[-1]["wall1_shear"]), float(rows[-1]["wall3_shear"])))
+check("the wall shear force is 6 U/(Re W) to 0.5%", abs(bottom / 6 - 1) <= 5e-3 and abs(top / 6 - 1) <= 5e-3)
+check("the wall forces balance the driving force to 0.2%", abs((bottom + top) / force[-1] - 1) <= 2e-3)
+check("the shear along the patches follows their direction (a to b)",
+      float(rows[-1]["wall1_shear"]) == bottom and float(rows[-1]["wall3_shear"]) == -top)
 last = veisph_output.read(out, -1)
 y, u = last["points"][:, 1], last["fields"]["velocity"]
 exact = 6 * y * (1 - y)

@@ -8,13 +8,15 @@
 #   check_taylor_couette.py BINARY NRANKS CASE.prm
 #
 # Against u_theta = A r + B/r (A = -1/3, B = 1/3) and the torque 4 pi nu B = 4.18879 per unit
-# depth. Measured at this resolution (1 and 2 ranks alike), with dx = 1/30 and 1/40 for the order:
-#   profile relative L2 (lines.csv, 26 points across the gap)  1.22e-2   4.99e-3   3.10e-3
-#   outer torque (circle2_torque)                                -0.81%    -0.05%    +0.19%
-#   inner torque (circle1_torque)                                -9.82%    -5.01%    -3.24%
-# The inner torque converges at order 1.5-1.7; at the convex inner wall the particle velocities
-# lag the exact profile (1% at dx = 1/20), which the torque reflects. The bounds are 15% above
-# the measured values at dx = 1/20; drag and lift vanish by symmetry (to round-off).
+# depth. Measured at this resolution (1 and 2 ranks alike), with dx = 1/30, 1/40 and 1/60 (15,
+# 20, 30 particles across the gap) for the order (t = 0.6; 1/40 at t = 0.41 and 1/60 at t = 0.4,
+# the flow being steady from t = 0.4):
+#   profile relative L2 (lines.csv, 26 points across the gap)  2.79e-3   7.50e-4   2.88e-4   8.51e-5
+#   outer torque (circle2_torque)                                -0.61%    -0.26%    -0.15%    -0.07%
+#   inner torque (circle1_torque)                                -2.30%    -1.04%    -0.58%    -0.26%
+# Second order: the circle mirrors carry the quadratic extension of u_theta (wall curvature
+# correction) and the wall shear comes from a fit that takes the wall's velocity. The bounds are
+# 15% above the measured values at dx = 1/20; drag and lift vanish by symmetry (to round-off).
 import csv, math, os, shutil, subprocess, sys, tempfile
 
 binary, nranks, case = sys.argv[1], sys.argv[2], sys.argv[3]
@@ -38,8 +40,8 @@ last = list(csv.DictReader(open(os.path.join(out, "statistics.csv"))))[-1]
 inner, outer = float(last["circle1_torque"]), float(last["circle2_torque"])
 print("  torque: inner %.5f (%+.2f%%), outer %.5f (%+.2f%%), exact -/+%.5f"
       % (inner, 100 * (-inner / torque - 1), outer, 100 * (outer / torque - 1), torque))
-check("outer torque within 0.95% of 4 pi nu B", abs(outer / torque - 1) <= 0.0095)
-check("inner torque within 11.3% of -4 pi nu B", abs(-inner / torque - 1) <= 0.113)
+check("outer torque within 0.7% of 4 pi nu B", abs(outer / torque - 1) <= 0.007)
+check("inner torque within 2.65% of -4 pi nu B", abs(-inner / torque - 1) <= 0.0265)
 # structure checks (true by construction, up to the printed digits)
 check("pressure exerts no torque on a circle",
       abs(float(last["circle1_torque_pressure"])) + abs(float(last["circle2_torque_pressure"])) <= 1e-12)
@@ -50,9 +52,9 @@ check("the sum of the parts is the total",
               float(last["circle%d_%s_solvent" % (k, q)])) <= 1e-9 for k in (1, 2) for q in ("drag", "lift", "torque")))
 
 # angular momentum balance: in steady state the torques on the two circles cancel; the measured
-# sum, 9.0% of 4 pi nu B, is the inner torque's deficit (bound 10.4%)
-check("inner and outer torques cancel to 10.4%% (%.1f%%)" % (100 * abs(inner + outer) / torque),
-      abs(inner + outer) / torque <= 0.104)
+# sum, 1.7% of 4 pi nu B, is the inner torque's deficit (bound 2.0%)
+check("inner and outer torques cancel to 2.0%% (%.1f%%)" % (100 * abs(inner + outer) / torque),
+      abs(inner + outer) / torque <= 0.020)
 
 # the run's own used.prm (no polygon) resumes without the case file: from a checkpoint at step 300
 # to the end, the same torques as the uninterrupted run
@@ -76,7 +78,7 @@ for r in rows:
     a2 += exact ** 2
 error = math.sqrt(e2 / a2)
 print("  profile relative L2 error %.3e over %d points" % (error, len(rows)))
-check("profile across the gap within 1.4e-2 (relative L2)", len(rows) == 26 and error <= 1.4e-2)
+check("profile across the gap within 3.2e-3 (relative L2)", len(rows) == 26 and error <= 3.2e-3)
 if failures:
     print("FAILED: " + "; ".join(failures))
     sys.exit(1)

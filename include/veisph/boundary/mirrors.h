@@ -31,6 +31,16 @@ namespace veisph
    */
   namespace mirrors
   {
+    /** The mirror code of circle k's mirrors is circle_code + k (bits 4-19 of a candidate's key). */
+    constexpr unsigned int circle_code = 2001;
+
+    /** The index of the circle that made the circle mirror @p c (or the mirror a periodic image @p c copies). */
+    inline unsigned int
+    circle_of(const CandidateSet &candidates, const unsigned int c)
+    {
+      return ((candidates.key[c] >> 4) & 0xffffu) - circle_code;
+    }
+
     /** Body force as a function of position (at the current time). */
     using ForceFunction = std::function<Vector2(const Point2 &)>;
 

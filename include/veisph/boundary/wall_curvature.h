@@ -6,7 +6,10 @@
 
 #include <veisph/boundary/body_force.h>
 #include <veisph/boundary/candidates.h>
+#include <veisph/boundary/geometry.h>
 #include <veisph/core/real_particles.h>
+
+#include <vector>
 
 namespace veisph
 {
@@ -26,11 +29,24 @@ namespace veisph
    * unstable. @p force must be set to the mirrors' time. With
    * @p buoyancy (a scene with temperature) f includes the parent's
    * theta e_y, theta at @p temperature_offset of the properties.
+   *
+   * Circle mirrors (radial reflection of a parent at radius r = R + s d,
+   * s = +1 outside an obstacle, -1 inside an outer circle) get the same
+   * quadratic extension of u_theta(r) about r = R. There the momentum
+   * balance at the wall is nu (u_rr + u_r/R - u_w/R^2) = (grad p - f) . e_theta,
+   * with u_w = omega R: besides the pressure and force term, the curvature
+   * of the wall adds u_w/R^2 - u_r/R to u_rr. The wall shear rate u_r is
+   * estimated from the parent, (u_theta - u_w)/(s d), which makes that part
+   * of the correction linear in the parent's velocity: it goes into the
+   * mirror's velocity map (-I - s (d/R) e_theta e_theta^T) rather than into
+   * its offset, so that every velocity field expanded to the mirrors (u^n,
+   * u*) sees it. For the steady Taylor-Couette profile A r + B/r the
+   * extension is exact to O(d^3).
    */
   void
   correct_wall_mirrors(const RealParticles &real, const unsigned int n_properties,
                        const unsigned int pressure_gradient_offset, const BodyForce &force, const double viscosity,
-                       CandidateSet &candidates, const bool buoyancy = false,
+                       const std::vector<Circle> &circles, CandidateSet &candidates, const bool buoyancy = false,
                        const unsigned int temperature_offset = 0);
 } // namespace veisph
 

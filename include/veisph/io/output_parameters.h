@@ -81,9 +81,11 @@ namespace veisph
     double probe_interval = 0;
     /** Lines sampled into lines.csv at every output time. */
     std::vector<SampleLine> sample_lines;
-    ReferenceSolution       reference_solution = ReferenceSolution::none;
-    double                  error_bound        = 0;
-    bool                    test_mode          = false;
+    /** Whether statistics.csv has the force on every wall patch. */
+    bool              wall_forces        = false;
+    ReferenceSolution reference_solution = ReferenceSolution::none;
+    double            error_bound        = 0;
+    bool              test_mode          = false;
 
     /** Declare the entries of subsection Output. */
     static void

@@ -11,11 +11,13 @@
 #include <veisph/io/statistics_table.h>
 #include <veisph/sph/kernel.h>
 
+#include <utility>
 #include <vector>
 
 namespace veisph
 {
   class PolymerStress;
+  class QuadraticFit;
 
   /**
    * The force and torque the fluid exerts on every circle, per unit depth:
@@ -31,9 +33,15 @@ namespace veisph
    * the kernel support, which all lie on the fluid side. The integral is
    * the midpoint rule over the samples.
    *
+   * The velocity gradient is that of the fit which takes the wall's
+   * velocity at the sample as its value there (QuadraticFit::anchored_gradient).
+   *
    * Columns of statistics.csv per circle k (1-based): circleK_drag, _lift
    * (the x and y components of F) and circleK_torque, each also split into
-   * _pressure, _solvent and (viscoelastic scenes) _polymer parts.
+   * _pressure, _solvent and (viscoelastic scenes) _polymer parts. With
+   * @p wall_forces, the same for every wall patch K (1-based, in the order
+   * of 'Patch types'): wallK_force_x, wallK_force_y and wallK_shear, the
+   * component along the patch from node a to node b.
    */
   class SurfaceForces
   {
@@ -42,24 +50,63 @@ namespace veisph
      * @param dx the particle spacing (the sample spacing is dx/2)
      * @param solvent_viscosity eta_s
      * @param polymer null for a Newtonian scene
+     * @param wall_forces also the wall patches (else the circles only)
      */
     SurfaceForces(const MPI_Comm comm, const Geometry &geometry, const Kernel &kernel, const double volume,
                   const double dx, const unsigned int velocity_offset, const unsigned int pressure_offset,
-                  const double solvent_viscosity, const PolymerStress *polymer);
+                  const double solvent_viscosity, const PolymerStress *polymer, const bool wall_forces);
+
+    /** Whether there is a surface to integrate over. */
+    bool
+    enabled() const
+    {
+      return !surfaces.empty();
+    }
 
     /** Add the columns of every circle. */
     void
     declare_statistics(StatisticsTable &statistics) const;
 
-    /** Evaluate the forces of the owned particles of @p real. Collective. */
+    /** Evaluate the forces of the owned particles of @p real at time @p t (the walls' velocities). Collective. */
     void
-    compute(const RealParticles &real, const unsigned int n_properties);
+    compute(const RealParticles &real, const unsigned int n_properties, const double t);
 
   private:
     /** The parts: pressure, solvent, polymer. */
     static constexpr unsigned int n_parts = 3;
 
-    /** Index in result of circle k, component (0 drag, 1 lift, 2 torque) and part (n_parts: the sum). */
+    /** A circle or a wall patch, sampled at n points ds apart. */
+    struct Surface
+    {
+      bool         circle;
+      unsigned int index;
+      unsigned int n;
+      double       ds;
+    };
+
+    /** A sample point: position, normal into the fluid, the wall's velocity there. */
+    struct Sample
+    {
+      Point2  x;
+      Vector2 normal;
+      Vector2 wall_velocity;
+    };
+
+    /** Sample @p m of surface @p s at time @p t. */
+    Sample
+    sample(const Surface &s, const unsigned int m, const double t) const;
+
+    /** The samples of @p s that may lie within the support of a particle at @p x: [lo, hi], wrapped mod n for circles.
+     */
+    std::pair<int, int>
+    sample_range(const Surface &s, const Point2 &x) const;
+
+    /** Solve the fits of the summed @p sums and integrate the tractions into result. */
+    void
+    integrate(const QuadraticFit &fit, const std::vector<double> &sums, const std::vector<unsigned int> &first,
+              const std::vector<Sample> &samples);
+
+    /** Index in result of surface k, component (0 x, 1 y, 2 torque or shear) and part (n_parts: the sum). */
     static unsigned int
     index(const unsigned int k, const unsigned int component, const unsigned int part)
     {
@@ -73,9 +120,9 @@ namespace veisph
     unsigned int         velocity_offset, pressure_offset;
     double               solvent_viscosity;
     const PolymerStress *polymer;
-    /** Number of samples on each circle. */
-    std::vector<unsigned int> n_samples;
-    std::vector<double>       result;
+    /** The circles, then (with wall forces) the wall patches. */
+    std::vector<Surface> surfaces;
+    std::vector<double>  result;
   };
 } // namespace veisph
 

@@ -6,6 +6,8 @@
 
 #include <veisph/core/types.h>
 
+#include <vector>
+
 namespace veisph
 {
   /**
@@ -52,10 +54,31 @@ namespace veisph
     bool
     solve(const double *s, double *value, Vector2 *gradient = nullptr) const;
 
+    /**
+     * The gradient of quantity @p c's fit with its value at x fixed to
+     * @p anchor (a known boundary value): the coefficients of P_1..P_5
+     * minimise sum_j w_j (q_j - anchor - a . P(d_j))^2. With the value
+     * known, the one-sided fit at a wall gives the gradient to about a third
+     * of the error of the free fit. Falls back to the linear basis, then
+     * returns false (gradient left alone).
+     */
+    bool
+    anchored_gradient(const double *s, const unsigned int c, const double anchor, Vector2 &gradient) const;
+
   private:
     /** The fit with the first @p n basis functions; false if degenerate. */
     bool
     solve_with(const double *s, const unsigned int n, double *value, Vector2 *gradient) const;
+
+    /**
+     * Solve the n x n system in the first n columns of the n x w matrix @p m
+     * for its w - n right-hand sides (columns n..w-1), in place: on return
+     * @p z holds the solution of right-hand side @p c at z[c * n ...]. False
+     * if a pivot is below @p tiny.
+     */
+    static bool
+    eliminate(std::vector<double> &m, const unsigned int n, const unsigned int w, const double tiny,
+              std::vector<double> &z);
 
     unsigned int n_quantities;
     double       h;
