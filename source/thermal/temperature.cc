@@ -3,6 +3,7 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <veisph/boundary/mirrors.h>
 #include <veisph/core/expression.h>
 #include <veisph/core/physics_parameters.h>
 #include <veisph/core/run_failure.h>
@@ -45,12 +46,16 @@ namespace veisph
     , initial(make_function(parameters.initial_temperature, 1))
   {
     const unsigned int n_patches = geometry.get_patches().size();
-    patch_temperature.resize(n_patches);
+    const unsigned int n_circles = geometry.get_circles().size();
+    patch_temperature.resize(n_patches + n_circles);
     for (unsigned int k = 0; k < n_patches; ++k)
       if (geometry.get_patches()[k].type == PatchType::wall && parameters.is_fixed(k))
         patch_temperature[k] = make_function(parameters.patch_temperatures[k], 1);
-    flux_sum.assign(n_patches, 0.0);
-    flux_count.assign(n_patches, 0.0);
+    for (unsigned int k = 0; k < parameters.circle_temperatures.size(); ++k)
+      if (!parameters.circle_temperatures[k].empty())
+        patch_temperature[n_patches + k] = make_function(parameters.circle_temperatures[k], 1);
+    flux_sum.assign(n_patches + n_circles, 0.0);
+    flux_count.assign(n_patches + n_circles, 0.0);
   }
 
 
@@ -69,9 +74,12 @@ namespace veisph
   void
   Temperature::declare_statistics(StatisticsTable &statistics, const RealParticles &real) const
   {
+    const unsigned int n_patches = geometry.get_patches().size();
     for (unsigned int k = 0; k < patch_temperature.size(); ++k)
       if (patch_temperature[k])
-        statistics.add_column("heat_flux_" + std::to_string(k + 1), 8, [this, k]() { return heat_flux(k); });
+        statistics.add_column(k < n_patches ? "heat_flux_" + std::to_string(k + 1) :
+                                              "circle" + std::to_string(k - n_patches + 1) + "_heat_flux",
+                              8, [this, k]() { return heat_flux(k); });
     const auto extreme = [this, &real](const bool maximum) {
       double value = maximum ? -std::numeric_limits<double>::max() : std::numeric_limits<double>::max();
       for (unsigned int i = 0; i < real.n_local; ++i)
@@ -173,7 +181,21 @@ namespace veisph
                   theta_m = 2 * wall_temperature(fp ? prev : next, patches[next].a, time) - theta;
                 break;
               }
-            default: // periodic images of reals, circle mirrors (adiabatic)
+            case CandidateKind::circle_mirror:
+              {
+                const unsigned int k = mirrors::circle_of(candidates, c);
+                if (!patch_temperature[n_patches + k])
+                  break; // adiabatic: the even reflection
+                // theta = theta_w + theta_r (r - R) + theta_rr (r - R)^2 / 2 with theta_rr = -theta_r / R at a
+                // wall of constant temperature, theta_r from the source: (theta - theta_w) / (r - R)
+                const Circle &circle  = geometry.get_circles()[k];
+                const double  R       = std::abs(circle.radius);
+                const Vector2 rel     = real.position[src] - circle.centre;
+                const double  theta_w = wall_temperature(n_patches + k, circle.centre + (R / rel.norm()) * rel, time);
+                theta_m               = 2 * theta_w - theta - (rel.norm() - R) / R * (theta - theta_w);
+                break;
+              }
+            default: // periodic images of reals
               break;
           }
         theta_cand[c] = theta_m;
@@ -188,10 +210,17 @@ namespace veisph
   void
   Temperature::measure_heat_flux(const double time, const RealParticles &real)
   {
-    const auto &patches = geometry.get_patches();
+    const auto        &patches   = geometry.get_patches();
+    const unsigned int n_patches = patches.size();
     std::fill(flux_sum.begin(), flux_sum.end(), 0.0);
     std::fill(flux_count.begin(), flux_count.end(), 0.0);
-    for (unsigned int k = 0; k < patches.size(); ++k)
+    // theta = theta_w + g d + c d^2 with n . grad theta = g + 2 c d at the particle
+    const auto add = [&](const unsigned int k, const unsigned int i, const Point2 &foot, const double d,
+                         const Vector2 &n) {
+      flux_sum[k] += 2 * (theta_start[i] - wall_temperature(k, foot, time)) / d - n * grad_theta[i];
+      flux_count[k] += 1;
+    };
+    for (unsigned int k = 0; k < n_patches; ++k)
       {
         if (!patch_temperature[k])
           continue;
@@ -206,10 +235,25 @@ namespace veisph
             const double  s = (x - patch.a) * t;
             if (d <= 0 || d > dx || s < 0 || s > len)
               continue;
-            const double theta_w = wall_temperature(k, x - d * n, time);
-            // theta = theta_w + g d + c d^2 with n . grad theta = g + 2 c d at the particle
-            flux_sum[k] += 2 * (theta_start[i] - theta_w) / d - n * grad_theta[i];
-            flux_count[k] += 1;
+            add(k, i, x - d * n, d, n);
+          }
+      }
+    const auto &circles = geometry.get_circles();
+    for (unsigned int k = 0; k < circles.size(); ++k)
+      {
+        if (!patch_temperature[n_patches + k])
+          continue;
+        const double R = std::abs(circles[k].radius);
+        for (unsigned int i = 0; i < real.n_local; ++i)
+          {
+            const Vector2 rel = real.position[i] - circles[k].centre;
+            const double  r   = rel.norm();
+            // the distance from the circle and the normal into the fluid
+            const double d = circles[k].radius > 0 ? r - R : R - r;
+            if (d <= 0 || d > dx)
+              continue;
+            const Vector2 radial = rel / r;
+            add(n_patches + k, i, circles[k].centre + R * radial, d, circles[k].radius > 0 ? radial : -radial);
           }
       }
   }

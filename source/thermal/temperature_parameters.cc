@@ -29,7 +29,12 @@ namespace veisph
                         "Thermal condition of each patch of subsection Geometry, in the order of 'Patch types', "
                         "separated by ';': a fixed wall temperature as an expression of x, y, t (mirror "
                         "temperature 2 theta_w - theta), or 'adiabatic' (zero normal flux, the mirror copies the "
-                        "temperature). The entries of periodic patches are not used; circles are adiabatic.");
+                        "temperature). The entries of periodic patches are not used.");
+      prm.declare_entry("Circle temperatures", "", Patterns::Anything(),
+                        "Thermal condition of each circle of 'Geometry/Circles', in their order, separated by ';', "
+                        "as 'Patch temperatures' (an expression of x, y, t, or 'adiabatic'); empty: every circle is "
+                        "adiabatic. The mirrors of a fixed-temperature circle carry the quadratic extension of "
+                        "theta(r) about the circle (theta_rr = -theta_r/R at a wall of constant temperature).");
     }
     prm.leave_subsection();
   }
@@ -43,13 +48,17 @@ namespace veisph
     enable                                 = prm.get_bool("Enable");
     initial_temperature                    = prm.get("Initial temperature");
     const std::vector<std::string> entries = dealii::Utilities::split_string_list(prm.get("Patch temperatures"), ';');
+    const std::string              circle_text = prm.get("Circle temperatures");
     prm.leave_subsection();
     patch_temperatures.clear();
+    circle_temperatures.clear();
     if (!enable)
       return;
     check_expression(initial_temperature, 1, source, "Temperature", "Initial temperature");
     const unsigned int n_patches = geometry.patch_types.size();
-    if (entries.size() != n_patches)
+    // (a domain inside an outer circle has no patches: the default entry is not asked for)
+    const bool no_patches_by_default = n_patches == 0 && entry_location("Temperature/Patch temperatures").empty();
+    if (entries.size() != n_patches && !no_patches_by_default)
       input_error(source, "Temperature", "Patch temperatures",
                   "has " + std::to_string(entries.size()) + " entries for " + std::to_string(n_patches) +
                     " patches of 'Geometry/Patch types'; give one per patch, separated by ';' (an expression "
@@ -62,6 +71,24 @@ namespace veisph
         check_expression(entries[k], 1, source, "Temperature", "Patch temperatures",
                          " of patch " + std::to_string(k + 1) + " (or the word adiabatic)");
         patch_temperatures[k] = entries[k];
+      }
+    if (circle_text.empty())
+      return;
+    const std::vector<std::string> circle_entries = dealii::Utilities::split_string_list(circle_text, ';');
+    const unsigned int             n_circles      = geometry.circles.size();
+    if (circle_entries.size() != n_circles)
+      input_error(source, "Temperature", "Circle temperatures",
+                  "has " + std::to_string(circle_entries.size()) + " entries for " + std::to_string(n_circles) +
+                    " circles of 'Geometry/Circles'; give one per circle, separated by ';' (an expression of x, y, "
+                    "t, or adiabatic), or leave it empty");
+    circle_temperatures.resize(n_circles);
+    for (unsigned int k = 0; k < n_circles; ++k)
+      {
+        if (circle_entries[k] == "adiabatic")
+          continue;
+        check_expression(circle_entries[k], 1, source, "Temperature", "Circle temperatures",
+                         " of circle " + std::to_string(k + 1) + " (or the word adiabatic)");
+        circle_temperatures[k] = circle_entries[k];
       }
   }
 } // namespace veisph

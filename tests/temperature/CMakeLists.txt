@@ -22,3 +22,12 @@ FOREACH(_ranks 1 2)
   SET_TESTS_PROPERTIES(temperature/conduction.mpirun=${_ranks} temperature/conduction_smooth.mpirun=${_ranks}
                        PROPERTIES LABELS "temperature" TIMEOUT 600)
 ENDFOREACH()
+# - annulus: steady conduction between concentric circles at fixed temperatures (annulus.prm,
+#   check_annulus.py at dx = 1/20, 10 particles across the gap): the curved thermal mirrors.
+#   Measured relative L2 2.0e-4, heat fluxes -0.20% (inner) and +0.13% (outer): bound 2.3e-4 and 1%.
+FOREACH(_ranks 1 2)
+  ADD_TEST(NAME temperature/annulus.mpirun=${_ranks}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_annulus.py $<TARGET_FILE:veisph> ${_ranks}
+            ${CMAKE_CURRENT_SOURCE_DIR}/annulus.prm ${CMAKE_SOURCE_DIR} 0.05 2.3e-4)
+  SET_TESTS_PROPERTIES(temperature/annulus.mpirun=${_ranks} PROPERTIES LABELS "temperature" TIMEOUT 300)
+ENDFOREACH()

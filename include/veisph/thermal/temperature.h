@@ -118,8 +118,8 @@ namespace veisph
     }
 
     /**
-     * The heat flux into the fluid through fixed-temperature patch @p k,
-     * per unit length, q_k = -(1/|patch|) integral of n . grad theta
+     * The heat flux into the fluid through fixed-temperature patch @p k
+     * (circle k - n_patches for k >= n_patches), per unit length, q_k = -(1/|patch|) integral of n . grad theta
      * (n the unit normal into the fluid; divide by sqrt(Ra Pr) for the
      * dimensional-form flux kappa n . grad theta), from the last update():
      * the mean over the owned particles within dx of the patch of the
@@ -150,14 +150,17 @@ namespace veisph
     double          kappa;
     bool            ale;
     double          dx;
-    /** The initial temperature, and the temperature of each fixed patch (nullptr: adiabatic or periodic). */
+    /**
+     * The initial temperature, and the temperature of each fixed patch,
+     * then of each fixed circle (index n_patches + k; nullptr: adiabatic or periodic).
+     */
     std::shared_ptr<dealii::FunctionParser<dim>>              initial;
     std::vector<std::shared_ptr<dealii::FunctionParser<dim>>> patch_temperature;
 
     const PropertyLayout *layout             = nullptr;
     unsigned int          temperature_offset = 0;
 
-    /** Per patch: the sum of the flux estimates and their number on this rank. */
+    /** Per patch, then per circle: the sum of the flux estimates and their number on this rank. */
     std::vector<double> flux_sum, flux_count;
 
     std::vector<double>  theta_start, theta_cand, lap_theta;

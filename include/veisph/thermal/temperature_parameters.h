@@ -24,7 +24,8 @@ namespace veisph
    * the order of 'Patch types' and separated by ';' as 'Patch velocities':
    * an expression of x, y, t (a fixed wall temperature) or the word
    * 'adiabatic' (zero normal flux). The entries of periodic patches are not
-   * used. Circles are adiabatic.
+   * used. 'Circle temperatures' does the same for the circles of 'Geometry/Circles' (empty: all
+   * adiabatic).
    */
   struct TemperatureParameters
   {
@@ -32,6 +33,8 @@ namespace veisph
     std::string initial_temperature = "0";
     /** Per patch: the wall temperature as an expression of x, y, t; empty for adiabatic (and periodic) patches. */
     std::vector<std::string> patch_temperatures;
+    /** Per circle: the wall temperature as an expression of x, y, t; empty for adiabatic circles. */
+    std::vector<std::string> circle_temperatures;
 
     /** Whether patch @p k (0-based) has a fixed temperature. */
     bool
