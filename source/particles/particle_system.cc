@@ -106,14 +106,10 @@ namespace veisph
   {
     impl->handler = std::make_unique<Particles::ParticleHandler<dim>>();
     impl->handler->initialize(impl->triangulation, impl->mapping, impl->layout.n_properties);
-    impl->handler->signals.particle_lost.connect([this](const Particles::ParticleIterator<dim> &particle,
-                                                        const typename Triangulation<dim>::active_cell_iterator &) {
-      ++impl->lost;
-      // kept for restore_snapshot(): the handler deletes the particle
-      impl->lost_id.push_back(particle->get_id());
-      const auto props = particle->get_properties();
-      impl->lost_properties.insert(impl->lost_properties.end(), props.begin(), props.end());
-    });
+    impl->handler->signals.particle_lost.connect(
+      [this](const Particles::ParticleIterator<dim> &, const typename Triangulation<dim>::active_cell_iterator &) {
+        ++impl->lost;
+      });
   }
 
 

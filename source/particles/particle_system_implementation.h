@@ -40,11 +40,8 @@ namespace veisph
     Point2                                           mesh_lower;
     std::array<unsigned int, 2>                      cells{{0, 0}};
     std::array<double, 2>                            cell_width{{0, 0}};
-    unsigned int                                     lost = 0;
-    /** Ids and properties of the particles lost since the last take_snapshot(). */
-    std::vector<unsigned int> lost_id;
-    std::vector<double>       lost_properties;
-    unsigned int              expected_global = 0;
+    unsigned int                                     lost            = 0;
+    unsigned int                                     expected_global = 0;
 
     /** First local index and count of each owned cell (by active cell index). */
     std::vector<unsigned int> owned_first, owned_count;

@@ -5,6 +5,8 @@
 #   other_ranks  a checkpoint resumed on a different number of ranks agrees to the solver tolerance
 #   failure      a failing run stops cleanly with a final output and a checkpoint of its last good state
 #                (Oldroyd-B channel; Taylor-Green, whose particles change rank in the failing step)
+#   injected_loss  particles deleted in a step (VEISPH_INJECT_FAULT) without a trace: clean stop, exit code 3,
+#                a checkpoint of the step before that is bit for bit and resumes
 #   repeat       the same case twice on the same ranks: identical (determinism)
 #   bad_resume   resuming from a missing or mismatching checkpoint is rejected before the run
 SET(_driver ${CMAKE_CURRENT_SOURCE_DIR}/check_checkpoint.sh)
@@ -23,6 +25,8 @@ FOREACH(_n 1 2)
   ADD_TEST(NAME checkpoint/failure.mpirun=${_n} COMMAND bash ${_driver} failure $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
   ADD_TEST(NAME checkpoint/failure_taylor_green.mpirun=${_n} COMMAND bash ${_driver} failure $<TARGET_FILE:veisph> ${_n}
            ${CMAKE_CURRENT_SOURCE_DIR}/taylor_green_failure.prm)
+  ADD_TEST(NAME checkpoint/injected_loss.mpirun=${_n} COMMAND bash ${_driver} injected_loss $<TARGET_FILE:veisph> ${_n}
+           ${CMAKE_CURRENT_SOURCE_DIR}/taylor_green_failure.prm)
   ADD_TEST(NAME checkpoint/repeat.mpirun=${_n} COMMAND bash ${_driver} repeat $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
   ADD_TEST(NAME checkpoint/bad_resume.mpirun=${_n} COMMAND bash ${_driver} bad_resume $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
 ENDFOREACH()
@@ -37,4 +41,5 @@ SET_TESTS_PROPERTIES(
   checkpoint/failure_taylor_green.mpirun=1 checkpoint/failure_taylor_green.mpirun=2
   checkpoint/bad_resume.mpirun=1 checkpoint/bad_resume.mpirun=2
   checkpoint/repeat.mpirun=1 checkpoint/repeat.mpirun=2
+  checkpoint/injected_loss.mpirun=1 checkpoint/injected_loss.mpirun=2
   PROPERTIES LABELS "checkpoint" TIMEOUT 600)

@@ -25,6 +25,14 @@
 #                the run must leave a checkpoint of its last good state and
 #                a final output at that time; resuming from that checkpoint
 #                with the default solver settings must then run on.
+#   injected_loss
+#                CASE with a fault injected (VEISPH_INJECT_FAULT=delete-particles:5):
+#                every third particle is deleted in step 5 before the
+#                re-binning, without a trace, as deal.II drops particles;
+#                the run must stop with exit code 3, name the loss and the
+#                last good state (step 4), and leave a checkpoint of it that
+#                is bit for bit the state of a run stopped at step 4 and
+#                that resumes (without the fault) to step 24.
 #   repeat       the same case run twice on the same ranks gives the same
 #                state hash and statistics (determinism); wall-clock
 #                checkpoints ('Interval minutes') with 'Keep' pruning.
@@ -139,6 +147,26 @@ failure)
   run "$nranks" --set 'Output/Directory=failed' --set "Time/Maximum steps=$((last + 20))" --resume failed >resumed.log 2>&1
   check "resuming the last good state with the default solver settings runs on" $?
   check "statistics continue without gap" $([ "$(tail -1 failed/statistics.csv | cut -d, -f1)" = "$((last + 20))" ] && [ "$(wc -l <failed/statistics.csv)" -eq $((last + 22)) ]; echo $?)
+  ;;
+injected_loss)
+  timeout 300 mpirun --allow-run-as-root --oversubscribe -np "$nranks" -x VEISPH_INJECT_FAULT=delete-particles:5 \
+    "$binary" case.prm --set 'Output/Directory=failed' >failed.log 2>&1
+  code=$?
+  check "run with particles deleted in step 5 exits with code 3" $([ $code -eq 3 ]; echo $?)
+  check "message names the lost particles" $(says failed.log "Particles were lost while sorting into cells"; echo $?)
+  check "message names the last good state, step 4" $(says failed.log "The run stopped at its last good state, step 4,"; echo $?)
+  check "no MPI_Abort, no internal error" $(! grep -qiE 'MPI_ABORT|An error occurred in line' failed.log; echo $?)
+  last=$(latest_step failed)
+  check "checkpoint of step 4 written" $([ "$last" = "4" ] && grep -q '^step 4$' failed/checkpoints/step-000000004/state.txt; echo $?)
+  check "last statistics row is step 4" $([ "$(tail -1 failed/statistics.csv | cut -d, -f1)" = "4" ]; echo $?)
+  check "all particles in the last statistics row" $([ "$(tail -1 failed/statistics.csv | cut -d, -f4)" = "$(sed -n 2p failed/statistics.csv | cut -d, -f4)" ]; echo $?)
+  run "$nranks" --set 'Output/Directory=reload' --set 'Time/Maximum steps=4' --set 'Checkpoint/At end=false' \
+    --resume failed >reload.log 2>&1
+  run "$nranks" --set 'Output/Directory=upto' --set 'Time/Maximum steps=4' >upto.log 2>&1
+  check "the checkpointed state is bit for bit the state of a run stopped at step 4" $([ -n "$(hash_of upto)" ] && [ "$(hash_of upto)" = "$(hash_of reload)" ]; echo $?)
+  run "$nranks" --set 'Output/Directory=failed' --set 'Time/Maximum steps=24' --resume failed >resumed.log 2>&1
+  check "resuming the checkpoint without the fault runs on to step 24" $?
+  check "statistics continue without gap" $([ "$(tail -1 failed/statistics.csv | cut -d, -f1)" = "24" ] && [ "$(wc -l <failed/statistics.csv)" -eq 26 ]; echo $?)
   ;;
 repeat)
   run "$nranks" --set 'Output/Directory=first' --set 'Time/Maximum steps=100' >first.log 2>&1

@@ -6,26 +6,26 @@
 
 #include <veisph/core/types.h>
 
-#include <cstdint>
 #include <vector>
 
 namespace veisph
 {
   /**
-   * Where the locally owned particles were at the start of a step (cell,
-   * id, position), to return to after a failed step. It holds no
-   * properties: a step must leave the particle handler's properties as
-   * they were until its last check that may fail (Simulation::Implementation::advance()
-   * scatters the new ones in its last phase, after them), and particles lost meanwhile keep
-   * theirs in the ParticleSystem. 24 bytes per particle.
+   * The locally owned particles at the start of a step (cell, id,
+   * position and all properties), to return to after a failed step. The
+   * restore rebuilds this rank's particles from it alone, so it succeeds
+   * whatever the failed step did to the particle handler: particles moved,
+   * sent to other ranks, lost or deleted. 24 bytes per particle plus 8 per
+   * property.
    */
   struct ParticleSnapshot
   {
+    /** Active cell index of each particle's cell (a locally owned cell of the same mesh partition). */
     std::vector<unsigned int> cell;
     std::vector<unsigned int> id;
     std::vector<Point2>       position;
-    /** Hash of the owned particles' properties (formed in debug builds only), to check the contract above. */
-    std::uint64_t properties_hash = 0;
+    /** The properties of particle k at [k n, (k + 1) n), n the layout's property count. */
+    std::vector<double> properties;
   };
 } // namespace veisph
 

@@ -155,31 +155,29 @@ namespace veisph
     load(const std::string &file_base);
 
     /**
-     * Record where the owned particles are now in @p snapshot, and forget
-     * the particles lost before (the ParticleSystem keeps the id and the
-     * properties of every particle the handler loses, for
-     * restore_snapshot()).
+     * Record the owned particles as they are now (cell, id, position,
+     * properties) in @p snapshot.
      */
     void
-    take_snapshot(ParticleSnapshot &snapshot);
+    take_snapshot(ParticleSnapshot &snapshot) const;
 
     /**
-     * Move the particles back to @p snapshot (taken on this rank, on the
-     * same mesh partition; a particle that moved to another rank since
-     * gets its position from this rank's snapshot through an exchange),
-     * re-insert the particles lost since, and re-bin. Collective. Call
-     * gather() afterwards.
+     * Replace the particles by those of @p snapshot (taken on this rank,
+     * on the same mesh partition), each in the cell it was in, whatever
+     * happened to the particles since: moved, sent to another rank, lost
+     * or deleted. Collective; it cannot fail. Call gather() afterwards.
      */
     void
     restore_snapshot(const ParticleSnapshot &snapshot);
 
     /**
-     * Sum over all ranks of a hash of every particle's id and properties
-     * (the particles lost since the last take_snapshot() included); the same
-     * for the same particles in any order or partition. Collective.
+     * Delete the owned particles whose id @p select picks, without the
+     * particle_lost signal (as deal.II's sort drops a particle in some
+     * cases). For the tests of the failure path only (a fault injected
+     * with VEISPH_INJECT_FAULT); the next sort() reports the loss. Collective.
      */
-    std::uint64_t
-    global_properties_hash() const;
+    void
+    delete_particles(const std::function<bool(const unsigned int)> &select);
 
     /**
      * Write solution-NNNNN.h5 with parallel HDF5 (one file for all ranks;
