@@ -113,8 +113,8 @@ namespace veisph
       prm.declare_entry("Patch types", "wall, periodic, wall, periodic",
                         Patterns::List(Patterns::Selection(patch_type_names.pattern())),
                         "Type of each patch: wall (mirror particles, no slip with the patch velocity), periodic "
-                        "(with its partner), or open (reserved for free surfaces and inflow/outflow; not implemented "
-                        "yet and rejected).");
+                        "(with its partner), or open (reserved for inflow, outflow and open sides; not implemented "
+                        "yet and rejected). A free surface inside the walls is declared in subsection Free surface.");
       prm.declare_entry(
         "Periodic partners", "0, 4, 0, 2", Patterns::List(Patterns::Integer(0)),
         "For each patch, the number (1-based) of its periodic partner patch; 0 for non-periodic patches.");
@@ -165,9 +165,10 @@ namespace veisph
       if (patch_types[k] == PatchType::open)
         input_error(source, "Geometry", "Patch types",
                     "patch " + std::to_string(k + 1) +
-                      " is 'open', but open patches (free surfaces, inflow, outflow) are not implemented yet: "
+                      " is 'open', but open patches (inflow, outflow, open sides) are not implemented yet: "
                       "the pressure Poisson equation has no condition there and cannot be solved. Use 'wall' "
-                      "or 'periodic'");
+                      "or 'periodic' (a fluid with a free surface inside the walls: 'Free surface/Enable = "
+                      "true')");
     for (unsigned int k = 0; k < patch_velocities.size(); ++k)
       check_expression(patch_velocities[k], 1, source, "Geometry", "Patch velocities",
                        " of patch " + std::to_string(k + 1));

@@ -37,6 +37,8 @@ namespace veisph
     std::vector<double> minus_sum;
     /** 1 / diagonal of every owned particle. */
     std::vector<double> inverse_diagonal;
+    /** The real particles whose pressure is fixed to 0 (a column taken as 0), and the owned ones (identity rows). */
+    std::vector<unsigned int> fixed_real, fixed_owned;
     /** Global rows the importer was built for. */
     std::vector<int> column_rows;
     /** First owned row, owned rows and global rows the importer was built for. */
@@ -150,7 +152,8 @@ namespace veisph
   MatrixFreeLaplacian::reinit(const NeighbourList &nl, const operators::LaplacianWeights &weights,
                               const CandidateSet &candidates, const std::vector<unsigned int> &rows,
                               const unsigned int offset, const int pinned,
-                              const TrilinosWrappers::MPI::Vector &owned_rows, const bool single_precision)
+                              const TrilinosWrappers::MPI::Vector &owned_rows, const bool single_precision,
+                              const std::vector<char> *dirichlet)
   {
     Implementation    &d = *impl;
     const unsigned int n = nl.n_particles();
@@ -211,6 +214,11 @@ namespace veisph
               diagonal = 1;
             sum = diagonal;
           }
+        if (dirichlet != nullptr && (*dirichlet)[i])
+          {
+            diagonal = 1;
+            sum      = 1;
+          }
         d.minus_sum[i]        = sum;
         d.inverse_diagonal[i] = 1.0 / diagonal;
       }
@@ -224,6 +232,16 @@ namespace veisph
     int all_same = 0;
     row_map.Comm().MinAll(&same, &all_same, 1);
     d.n_real = rows.size();
+    d.fixed_real.clear();
+    d.fixed_owned.clear();
+    if (dirichlet != nullptr)
+      for (unsigned int c = 0; c < d.n_real; ++c)
+        if ((*dirichlet)[c])
+          {
+            d.fixed_real.push_back(c);
+            if (c < n)
+              d.fixed_owned.push_back(c);
+          }
     AssertThrow(candidates.size() >= d.n_real, ExcInternalError());
     for (unsigned int c = 0; c < d.n_real; ++c)
       AssertThrow(candidates.source[c] == c, ExcMessage("The first candidates must be the real particles."));
@@ -252,6 +270,9 @@ namespace veisph
     const int       ierr = d.column->Import(src.trilinos_vector(), *d.importer, Insert);
     AssertThrow(ierr == 0, ExcTrilinosError(ierr));
     double *const values = d.candidate_values.data();
+    // the eliminated columns (Dirichlet rows): their values, and so their mirrors', taken as 0
+    for (const unsigned int c : d.fixed_real)
+      values[c] = 0;
     for (std::size_t c = d.n_real; c < d.candidate_values.size(); ++c)
       values[c] = values[(*d.source)[c]];
     const double        *x  = values;
@@ -276,6 +297,10 @@ namespace veisph
       interleaved_row_sums(
         nl.start.data(), d.n_local, [&](const std::size_t k) { return static_cast<double>(w[k]) * x[nb[k]]; }, store);
     });
+    // the Dirichlet rows: the identity
+    const double *s = src.begin();
+    for (const unsigned int i : d.fixed_owned)
+      y[d.local_row[i]] = s[d.local_row[i]];
   }
 
 

@@ -59,7 +59,8 @@ namespace veisph
           }
         position_of_column[column_of_real[i]] = -(own + 2);
         int        n_used                     = 1;
-        const bool pinned                     = r.ids[i] == r.pinned_id;
+        const bool fixed                      = r.dirichlet != nullptr && (*r.dirichlet)[i];
+        const bool pinned                     = r.ids[i] == r.pinned_id || fixed;
         double     rhs_i                      = r.rhs[i];
         double     diag                       = 0;
         for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
@@ -69,7 +70,7 @@ namespace veisph
             const double       L = r.weights(nl, i, k);
             diag -= L;
             rhs_i -= L * r.candidates.pressure_offset[c];
-            if (pinned && s != i)
+            if ((pinned && s != i) || (r.dirichlet != nullptr && (*r.dirichlet)[s] && s != i))
               continue;
             const int col = column_of_real[s];
             int       p   = col < 0 ? -1 : position_of_column[col];
@@ -88,6 +89,8 @@ namespace veisph
             val[p] += L;
           }
         val[own] += diag;
+        if (fixed)
+          val[own] = 1;
         if (pinned)
           {
             if (val[own] == 0)
@@ -114,9 +117,14 @@ namespace veisph
     for (unsigned int i = 0; i < nl.n_particles(); ++i)
       {
         sorted_columns.assign(1, r.rows[i]);
-        if (r.ids[i] != r.pinned_id)
+        const auto fixed = [&](const unsigned int s) { return r.dirichlet != nullptr && (*r.dirichlet)[s]; };
+        if (r.ids[i] != r.pinned_id && !fixed(i))
           for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
-            sorted_columns.push_back(r.rows[r.candidates.source[nl.neighbour[k]]]);
+            {
+              const unsigned int s = r.candidates.source[nl.neighbour[k]];
+              if (!fixed(s))
+                sorted_columns.push_back(r.rows[s]);
+            }
         std::sort(sorted_columns.begin(), sorted_columns.end());
         sorted_columns.erase(std::unique(sorted_columns.begin(), sorted_columns.end()), sorted_columns.end());
         sparsity.add_entries(r.rows[i], sorted_columns.begin(), sorted_columns.end(), true);

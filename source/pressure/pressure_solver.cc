@@ -98,7 +98,7 @@ namespace veisph
   PressureSolver::solve(const NeighbourList &nl, const operators::LaplacianWeights &weights,
                         const CandidateSet &candidates, const std::vector<unsigned int> &rows,
                         const std::vector<unsigned int> &ids, const std::vector<double> &b, const bool pin,
-                        std::vector<double> &pressure, TimerOutput &timer)
+                        std::vector<double> &pressure, TimerOutput &timer, const std::vector<char> *dirichlet)
   {
     Implementation    &d        = *impl;
     const unsigned int n_local  = nl.n_particles();
@@ -131,9 +131,10 @@ namespace veisph
       // with Jacobi a superset with stored zeros is allowed: a stored zero
       // changes neither the products, which Epetra and PpeMatrix::vmult()
       // sum in storage order, nor the diagonal; AMG's aggregation sees the graph
-      const PpeMatrix::Rows r{nl,     weights,   candidates,
-                              rows,   ids,       b,
-                              offset, pinned_id, d.parameters.preconditioner != Preconditioner::amg};
+      const PpeMatrix::Rows r{nl,       weights,   candidates,
+                              rows,     ids,       b,
+                              offset,   pinned_id, d.parameters.preconditioner != Preconditioner::amg,
+                              dirichlet};
       if (use_matrix)
         d.assemble_matrix(r, result);
       if (d.parameters.matrix_free)
@@ -239,7 +240,7 @@ namespace veisph
       if (r.ids[i] == r.pinned_id)
         pinned_local = i;
     matrix_free_operator.reinit(nl, r.weights, r.candidates, r.rows, r.offset, pinned_local, rhs,
-                                parameters.single_precision_operator);
+                                parameters.single_precision_operator, r.dirichlet);
     if (use_matrix)
       return;
     // the mirrors' pressure offsets (none in a periodic box: skip the pair loop)
@@ -251,7 +252,8 @@ namespace veisph
         if (any_offset)
           for (std::size_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
             rhs_i -= matrix_free_operator.weight(k) * offsets[nl.neighbour[k]];
-        rhs_values[i] = static_cast<int>(i) == pinned_local ? 0.0 : rhs_i;
+        rhs_values[i] = static_cast<int>(i) == pinned_local || (r.dirichlet != nullptr && (*r.dirichlet)[i]) ? 0.0 :
+                                                                                                               rhs_i;
       }
   }
 

@@ -23,6 +23,7 @@ namespace veisph
     ParallelParameters::declare(prm);
     CheckpointParameters::declare(prm);
     TemperatureParameters::declare(prm);
+    FreeSurfaceParameters::declare(prm);
   }
 
 
@@ -43,6 +44,7 @@ namespace veisph
     parallel.parse(prm);
     checkpoint.parse(prm);
     temperature.parse(prm, source, geometry);
+    free_surface.parse(prm, source);
     check_reference_solution(*this);
   }
 } // namespace veisph

@@ -14,6 +14,8 @@
 
 #include "simulation_implementation.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -82,8 +84,11 @@ namespace veisph
     body_force         = std::make_unique<BodyForce>(prm.physics.body_force);
     shifting           = std::make_unique<Shifting>(communicator, prm.shifting, kernel, dx);
 
+    read_injected_fault();
     geometry = prm.geometry.make_geometry(prm.source);
     geometry->check_resolution(kernel.support_radius(), dx);
+    if (prm.free_surface.enable)
+      free_surface = std::make_unique<FreeSurface>(communicator, prm.free_surface, kernel, volume);
     if (prm.temperature.enable)
       temperature = std::make_unique<Temperature>(communicator, prm.temperature, prm.physics, *geometry,
                                                   prm.physics.ale_correction && shifting->enabled(), dx);
@@ -112,6 +117,8 @@ namespace veisph
     const auto   is_fluid     = [&](const Point2 &x) {
       return geometry->in_fluid(x, clearance) && fluid_region->value(x) > 0;
     };
+    if (prm.checkpoint.resume.empty() && !free_surface)
+      check_fluid_fills_domain([&](const Point2 &x) { return geometry->in_fluid(x, clearance); }, is_fluid);
     if (prm.checkpoint.resume.empty())
       check_problem_size(*geometry, dx, estimate_particle_count(*geometry, dx, is_fluid), layout.n_properties,
                          communicator, prm.source);
@@ -147,6 +154,69 @@ namespace veisph
       balance_load();
     wall_clock.restart();
     checkpointer.restart_clock(0);
+  }
+
+
+
+  void
+  Simulation::Implementation::read_injected_fault()
+  {
+    // VEISPH_INJECT_FAULT=delete-particles:S (tests of the failure path only)
+    const char *fault = std::getenv("VEISPH_INJECT_FAULT");
+    if (fault == nullptr || *fault == 0)
+      return;
+    const std::string text(fault), prefix("delete-particles:");
+    unsigned long     step = 0;
+    if (text.compare(0, prefix.size(), prefix) == 0)
+      {
+        try
+          {
+            step = std::stoul(text.substr(prefix.size()));
+          }
+        catch (const std::exception &)
+          {
+            step = 0;
+          }
+      }
+    if (step == 0)
+      throw InputError("Invalid environment variable VEISPH_INJECT_FAULT = '" + text +
+                       "': allowed is 'delete-particles:S', S a step number >= 1 (a fault injected for tests)");
+    inject_delete_step = static_cast<unsigned int>(step);
+    pcout << "VEISPH_INJECT_FAULT: every third particle will be deleted in step " << inject_delete_step << std::endl;
+  }
+
+
+
+  void
+  Simulation::Implementation::check_fluid_fills_domain(const std::function<bool(const Point2 &)> &in_domain,
+                                                       const std::function<bool(const Point2 &)> &is_fluid) const
+  {
+    // the lattice of ParticleSystem::create_lattice(), every point on every rank (cheap beside the run)
+    const Point2       x0       = geometry->lower();
+    const unsigned int nx       = static_cast<unsigned int>(std::ceil((geometry->upper()[0] - x0[0]) / dx - 1e-9));
+    const unsigned int ny       = static_cast<unsigned int>(std::ceil((geometry->upper()[1] - x0[1]) / dx - 1e-9));
+    std::size_t        n_domain = 0, n_fluid = 0;
+    for (unsigned int j = 0; j < ny; ++j)
+      for (unsigned int i = 0; i < nx; ++i)
+        {
+          const Point2 x(x0[0] + (i + 0.5) * dx, x0[1] + (j + 0.5) * dx);
+          if (!in_domain(x))
+            continue;
+          ++n_domain;
+          n_fluid += is_fluid(x) ? 1 : 0;
+        }
+    // (no fluid at all: the message of the lattice's check)
+    if (n_fluid == 0 || n_fluid == n_domain)
+      return;
+    std::ostringstream what;
+    what << "'" << parameters.initial_conditions.fluid_region << "' leaves " << n_domain - n_fluid << " of the "
+         << n_domain << " lattice points of the domain without fluid (" << std::setprecision(3)
+         << 100.0 * (n_domain - n_fluid) / n_domain
+         << "% of its area), but the scene has no free surface, and nothing would hold the fluid's surface "
+            "(the pressure has no condition there). Fill the domain (Fluid region = 1, the geometry's walls "
+            "and periodic sides all round), or declare the free surface: 'subsection Free surface', "
+            "'set Enable = true'";
+    input_error(parameters.source, "Initial conditions", "Fluid region", what.str());
   }
 
 
@@ -216,6 +286,9 @@ namespace veisph
     // the temperature
     if (temperature)
       temperature->declare_fields(layout);
+    // the free surface
+    if (free_surface)
+      free_surface->declare_fields(layout);
   }
 
 
@@ -240,6 +313,8 @@ namespace veisph
       surface_forces->declare_statistics(statistics);
     if (temperature)
       temperature->declare_statistics(statistics, real);
+    if (free_surface)
+      free_surface->declare_statistics(statistics);
   }
 
 

@@ -24,6 +24,7 @@
 #include <veisph/particles/particle_system.h>
 #include <veisph/pressure/pressure_solver.h>
 #include <veisph/rheology/polymer_stress.h>
+#include <veisph/simulation/free_surface.h>
 #include <veisph/simulation/parameters.h>
 #include <veisph/simulation/probes.h>
 #include <veisph/simulation/shifting.h>
@@ -47,6 +48,17 @@ namespace veisph
     // set-up (simulation.cc)
     void
     setup(const std::string &original_input, const std::string &used_parameters);
+    /** The fault of VEISPH_INJECT_FAULT, if set (tests of the failure path). */
+    void
+    read_injected_fault();
+    /**
+     * Refuse a fluid region that leaves lattice points of the domain empty
+     * in a scene without a free surface (nothing would hold the fluid's
+     * surface: the pressure has no condition there).
+     */
+    void
+    check_fluid_fills_domain(const std::function<bool(const Point2 &)> &in_domain,
+                             const std::function<bool(const Point2 &)> &is_fluid) const;
     /** Create the output directory (rank 0; the verdict shared) and write original.prm and used.prm. */
     void
     prepare_output_directory(const std::string &original_input, const std::string &used_parameters);
@@ -104,6 +116,9 @@ namespace veisph
     /** 4. Neighbour lists (with the shifting's concentration gradient). */
     void
     build_neighbour_lists();
+    /** 4b. The free-surface particles of this step (scenes with a free surface; nothing otherwise). */
+    void
+    detect_free_surface();
     /** 5. Bonet-Lok corrections and Laplacian weights (or the Laplacian of u^n and grad u^n at once). */
     void
     compute_corrections();
@@ -154,7 +169,9 @@ namespace veisph
     /** The polymer stress of a viscoelastic scene (nullptr: Newtonian). */
     std::unique_ptr<PolymerStress> polymer;
     /** The temperature of a Boussinesq scene (nullptr: 'Temperature/Enable = false'). */
-    std::unique_ptr<Temperature>     temperature;
+    std::unique_ptr<Temperature> temperature;
+    /** The free surface of a scene that declares one (nullptr: 'Free surface/Enable = false'). */
+    std::unique_ptr<FreeSurface>     free_surface;
     std::unique_ptr<Shifting>        shifting;
     std::unique_ptr<TimeStepControl> time_step;
     operators::LaplacianType         laplacian_type = operators::LaplacianType::consistent;
@@ -180,6 +197,13 @@ namespace veisph
     unsigned int pressure_gradient_offset = 0;
     /** The particles at the start of the current step, to return to if it fails. */
     ParticleSnapshot snapshot;
+    /**
+     * A fault injected for the tests of the failure path (environment
+     * variable VEISPH_INJECT_FAULT=delete-particles:S): in step S every
+     * third particle is deleted before the re-binning, as deal.II drops
+     * particles without a trace. 0: none.
+     */
+    unsigned int inject_delete_step = 0;
 
     // the state of the run and what it writes
     RunState                         state;

@@ -27,6 +27,7 @@ namespace veisph
     move_and_sort(dt);              // 2. predicted positions, re-binned
     add_boundary_candidates(t_new); // 3. mirrors and periodic images
     build_neighbour_lists();        // 4. neighbour lists
+    detect_free_surface();          // 4b. free-surface particles
     compute_corrections();          // 5. Bonet-Lok and Laplacian weights
     compute_shifting(step_size);    // 6. shifting displacement
     compute_viscous_terms();        // 7. lap u^n, grad u^n
@@ -105,9 +106,13 @@ namespace veisph
                      "'Viscous coefficient', 'Maximum time step').";
           throw RunFailure(message.str());
         }
-      reflect_escapees(*geometry, kernel.support_radius(), real.n_local, x);
+      const unsigned int n_escapees = reflect_escapees(*geometry, kernel.support_radius(), real.n_local, x);
+      if (free_surface)
+        free_surface->set_escapees(n_escapees);
       real.properties.resize(std::size_t(real.n_local) * np);
       particles->scatter(x, real.properties);
+      if (inject_delete_step == state.step + 1)
+        particles->delete_particles([](const unsigned int id) { return id % 3 == 0; });
       particles->sort();
       particles->gather(real);
     }
@@ -164,6 +169,17 @@ namespace veisph
 
 
   void
+  Simulation::Implementation::detect_free_surface()
+  {
+    if (!free_surface)
+      return;
+    TimerOutput::Scope scope(*timer, "free surface");
+    free_surface->detect(neighbours, candidates, *particles, real, layout.n_properties);
+  }
+
+
+
+  void
   Simulation::Implementation::compute_corrections()
   {
     TimerOutput::Scope scope(*timer, "corrections");
@@ -190,6 +206,9 @@ namespace veisph
   {
     TimerOutput::Scope scope(*timer, "shifting");
     max_shift = shifting->compute_displacement(step_size.dt, step_size.cfl_bound, real.n_local, delta_r);
+    // (max_shift: before the surface particles' normal part is taken out)
+    if (free_surface && shifting->enabled())
+      free_surface->restrict_shifting(delta_r);
   }
 
 
@@ -277,8 +296,11 @@ namespace veisph
       pressure_weights.stored = &neighbours.L;
     else
       pressure_weights.morris_eta_h2 = parameters.discretisation.morris_regulariser * h * h;
-    last_solve = pressure_solver.solve(neighbours, pressure_weights, candidates, real.row, real.id, div_u,
-                                       !geometry->has_open_patches(), pressure, *timer);
+    // p = 0 on the free surface: Dirichlet rows, and no constant to fix once there are any
+    const bool surface = free_surface && free_surface->n_surface() > 0;
+    last_solve         = pressure_solver.solve(neighbours, pressure_weights, candidates, real.row, real.id, div_u,
+                                               !geometry->has_open_patches() && !surface, pressure, *timer,
+                                       surface ? &free_surface->flags() : nullptr);
     state.n_structure_rebuilds += last_solve.structure_rebuilt ? 1 : 0;
     if (!last_solve.converged)
       {

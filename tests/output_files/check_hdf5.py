@@ -77,6 +77,7 @@ check(run("full", "Time/End time=0.1"), 3)
 check(run("internal", "Time/Maximum steps=4", "Output/Interval=0.0005", "Output/Internal fields=true"), 3,
       FIELDS | INTERNAL)
 # fluid only in the lower 30% of the channel: without load balancing the upper rank owns no particle
-check(run("empty_rank", "Time/Maximum steps=4", "Initial conditions/Fluid region=0.3 - y", "Output/Interval=0.0005",
-          "Parallel/Load balancing=false"), 3)
+# (a fluid region that leaves part of the domain empty needs a free surface, which adds its flag field)
+check(run("empty_rank", "Time/Maximum steps=4", "Initial conditions/Fluid region=0.3 - y", "Free surface/Enable=true",
+          "Output/Interval=0.0005", "Parallel/Load balancing=false"), 3, FIELDS | {"free_surface"})
 print("hdf5 output check passed")

@@ -47,9 +47,10 @@ def run_case(name, particle_format, *settings):
 
 
 def empty_rank_settings():
-    # fluid in the lower 30% of the channel, no repartitioning: the upper rank owns no particle
-    return ("Time/Maximum steps=4", "Initial conditions/Fluid region=0.3 - y", "Output/Interval=0.0005",
-            "Parallel/Load balancing=false")
+    # fluid in the lower 30% of the channel (with its free surface), no repartitioning: the upper rank
+    # owns no particle
+    return ("Time/Maximum steps=4", "Initial conditions/Fluid region=0.3 - y", "Free surface/Enable=true",
+            "Output/Interval=0.0005", "Parallel/Load balancing=false")
 
 
 def tool(script, *args):
@@ -147,20 +148,23 @@ def check_plot_runs():
     print("plot_runs check passed")
 
 
-def expected_shapes(n):
+def expected_shapes(n, free_surface=False):
     """The fields of the Oldroyd-B channel's particle output (the internal ones are not written)."""
-    return {"id": (n,), "velocity": (n, 2), "pressure": (n,), "conformation": (n, 2, 2), "polymer_stress": (n, 2, 2),
-            "first_normal_stress_difference": (n,)}
+    shapes = {"id": (n,), "velocity": (n, 2), "pressure": (n,), "conformation": (n, 2, 2), "polymer_stress": (n, 2, 2),
+              "first_normal_stress_difference": (n,)}
+    if free_surface:
+        shapes["free_surface"] = (n,)
+    return shapes
 
 
 def check_veisph_output():
     sys.path.insert(0, SCRIPTS)
     import numpy as np
     import veisph_output as vo
-    pairs = [(run_case("vtu", "vtu"), run_case("hdf5", "hdf5")),
+    pairs = [(run_case("vtu", "vtu"), run_case("hdf5", "hdf5"), False),
              (run_case("vtu_empty_rank", "vtu", *empty_rank_settings()),
-              run_case("hdf5_empty_rank", "hdf5", *empty_rank_settings()))]
-    for vtu, hdf5 in pairs:
+              run_case("hdf5_empty_rank", "hdf5", *empty_rank_settings()), True)]
+    for vtu, hdf5, free_surface in pairs:
         rows = list(csv.DictReader(open(os.path.join(vtu, "statistics.csv"))))
         speed = {float(r["time"]): float(r["max_speed"]) for r in rows}
         n = int(rows[-1]["particles"])
@@ -174,7 +178,7 @@ def check_veisph_output():
             shapes = {k: v.shape for k, v in fields.items()}
             if shapes != {k: v.shape for k, v in b["fields"].items()}:
                 fail("t = %g: fields %s (vtu) and %s (hdf5)" % (a["time"], shapes, {k: v.shape for k, v in b["fields"].items()}))
-            if a["points"].shape != (n, 2) or shapes != expected_shapes(n) or fields["id"].dtype.kind != "i":
+            if a["points"].shape != (n, 2) or shapes != expected_shapes(n, free_surface) or fields["id"].dtype.kind != "i":
                 fail("t = %g: points %s, fields %s" % (a["time"], a["points"].shape, shapes))
             if not np.array_equal(fields["id"], np.arange(n)) or not np.array_equal(fields["id"], b["fields"]["id"]):
                 fail("t = %g: ids are not each particle once" % a["time"])

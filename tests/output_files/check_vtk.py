@@ -76,7 +76,9 @@ fields = {"id": ("Int64", 1), "velocity": ("Float64", 3), "pressure": ("Float64"
 check(run("run", "Time/End time=0.1"), 3, fields)
 check(run("internal", "Time/Maximum steps=4", "Output/Interval=0.0005", "Output/Internal fields=true"), 3,
       dict(fields, pressure_gradient=("Float64", 3)))
+# (a fluid region that leaves part of the domain empty needs a free surface, which adds its flag field)
 sizes = check(run("empty_rank", "Time/Maximum steps=4", "Initial conditions/Fluid region=0.3 - y",
-                  "Output/Interval=0.0005", "Parallel/Load balancing=false"), 3, fields)
+                  "Free surface/Enable=true", "Output/Interval=0.0005", "Parallel/Load balancing=false"), 3,
+              dict(fields, free_surface=("Float64", 1)))
 assert 0 in sizes, "expected a rank without particles, got %s" % sizes
 print("output check passed")

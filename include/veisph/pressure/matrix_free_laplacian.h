@@ -48,12 +48,16 @@ namespace veisph
      * the solver vectors' partition; @p single_precision: keep the weights
      * in float (a copy if they are stored elsewhere in double; products,
      * sums and the diagonal stay double, and the diagonal is formed from the
-     * rounded weights, so that rows still sum to zero).
+     * rounded weights, so that rows still sum to zero). @p dirichlet
+     * (nullptr: none): per real particle, 1 where the pressure is fixed to
+     * 0: its row is the identity, and its value (and its mirrors') is taken
+     * as 0 in the other rows, the column eliminated.
      */
     void
     reinit(const NeighbourList &nl, const operators::LaplacianWeights &weights, const CandidateSet &candidates,
            const std::vector<unsigned int> &rows, const unsigned int offset, const int pinned,
-           const dealii::TrilinosWrappers::MPI::Vector &owned_rows, const bool single_precision = false);
+           const dealii::TrilinosWrappers::MPI::Vector &owned_rows, const bool single_precision = false,
+           const std::vector<char> *dirichlet = nullptr);
 
     /** Weight L_k of pair @p k (valid after reinit()). */
     double

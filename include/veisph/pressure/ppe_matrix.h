@@ -62,6 +62,12 @@ namespace veisph
       unsigned int pinned_id;
       /** Whether the structure may hold entries the rows do not need (not for AMG). */
       bool superset_allowed;
+      /**
+       * Per real particle, 1 where the pressure is fixed to 0 (nullptr:
+       * none): an identity row with a zero right-hand side, its column
+       * left out of the other rows.
+       */
+      const std::vector<char> *dirichlet = nullptr;
     };
 
     /** Whether a structure exists. */

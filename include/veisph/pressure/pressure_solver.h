@@ -65,12 +65,19 @@ namespace veisph
      * straight from the pair loop into the matrix). @p rhs holds b_i per owned particle (without the
      * mirror terms), @p rows the global row of every real particle, and
      * @p pressure the initial guess on entry and the solution on exit (owned
-     * particles only). @p pin: whether to fix the constant.
+     * particles only). @p pin: whether to fix the constant. @p dirichlet
+     * (nullptr: none): per real particle (owned, then ghosts), 1 where the
+     * pressure is fixed to 0 (free-surface particles): such a row is the
+     * identity with a zero right-hand side, and its column is eliminated
+     * from the other rows (the value is 0, so nothing moves to their
+     * right-hand sides but the mirrors' pressure offsets). The operator
+     * stays symmetric where it was.
      */
     Result
     solve(const NeighbourList &nl, const operators::LaplacianWeights &laplacian_weights, const CandidateSet &candidates,
           const std::vector<unsigned int> &rows, const std::vector<unsigned int> &ids, const std::vector<double> &rhs,
-          const bool pin, std::vector<double> &pressure, dealii::TimerOutput &timer);
+          const bool pin, std::vector<double> &pressure, dealii::TimerOutput &timer,
+          const std::vector<char> *dirichlet = nullptr);
 
   private:
     struct Implementation;

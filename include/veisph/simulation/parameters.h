@@ -11,6 +11,7 @@
 #include <veisph/particles/parallel_parameters.h>
 #include <veisph/pressure/pressure_solver_parameters.h>
 #include <veisph/rheology/rheology_parameters.h>
+#include <veisph/simulation/free_surface_parameters.h>
 #include <veisph/simulation/initial_conditions.h>
 #include <veisph/simulation/shifting_parameters.h>
 #include <veisph/simulation/time_parameters.h>
@@ -51,6 +52,7 @@ namespace veisph
     ParallelParameters       parallel;
     CheckpointParameters     checkpoint;
     TemperatureParameters    temperature;
+    FreeSurfaceParameters    free_surface;
 
     /** Name of the input (file name or "<default case>") for messages. */
     std::string source = "<input>";
