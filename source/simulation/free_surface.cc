@@ -75,6 +75,14 @@ namespace veisph
     flag.resize(real.size());
     for (unsigned int c = 0; c < real.size(); ++c)
       flag[c] = ghost_values[c] != 0 ? 1 : 0;
+    // the particles within one support of the surface (a surface particle among their neighbours)
+    near.assign(n_local, 0);
+    for (unsigned int i = 0; i < n_local; ++i)
+      {
+        near[i] = flag[i];
+        for (std::size_t k = nl.start[i]; k < nl.start[i + 1] && !near[i]; ++k)
+          near[i] = flag[candidates.source[nl.neighbour[k]]];
+      }
     n_global_surface = Utilities::MPI::sum(n_surface, communicator);
   }
 
@@ -84,7 +92,7 @@ namespace veisph
   FreeSurface::restrict_shifting(std::vector<Vector2> &delta_r) const
   {
     for (unsigned int i = 0; i < normal.size() && i < delta_r.size(); ++i)
-      if (flag[i])
+      if (near[i])
         delta_r[i] -= (delta_r[i] * normal[i]) * normal[i];
   }
 } // namespace veisph

@@ -21,7 +21,9 @@ namespace veisph
                         "div r_i = -sum_j r_ij . V grad W_ij (2 in the bulk) is at most the threshold are surface "
                         "particles, with p = 0 (Dirichlet rows of the pressure Poisson equation) and shifting "
                         "along the surface only. Needed when 'Initial conditions/Fluid region' leaves part of "
-                        "the domain empty (a scene without it is refused). false: the fluid fills the domain.");
+                        "the domain empty (a scene without it is refused). Use it with 'Discretisation/Pressure "
+                        "Laplacian = consistent' (the Morris form is not exact under the surface, and a warning "
+                        "says so). false: the fluid fills the domain.");
       prm.declare_entry("Threshold", "1.4", Patterns::Double(0),
                         "beta_0 of the detection threshold beta_i = beta_0 + 0.5 max(C_i - 1, -0.2), "
                         "C_i = V (sum_j W_ij + W(0)) the kernel sum; between 1 and 2.");

@@ -344,6 +344,10 @@ namespace veisph
     if (temperature)
       pcout << "  temperature: Ra = " << prm.physics.rayleigh_number << ", Pr = " << prm.physics.prandtl_number
             << ", diffusivity 1/sqrt(Ra Pr) = " << temperature->diffusivity() << "\n";
+    if (free_surface && prm.discretisation.pressure_laplacian == operators::LaplacianType::morris)
+      pcout << "  Warning: a free surface with the Morris pressure Laplacian ('Discretisation/Pressure Laplacian'): "
+               "it is not exact for linear fields under the surface, where the kernel support is cut off, and the "
+               "hydrostatic column blows up with it (doc/cases.md); use 'consistent'\n";
     pcout << "  time step: "
           << time_step->describe_limits(real, layout.n_properties, velocity_offset, *body_force, state.time) << "\n"
           << "  output in " << prm.output.directory << std::endl;

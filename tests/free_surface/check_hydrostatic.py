@@ -9,8 +9,9 @@ its particle output (scripts/veisph_output.py). At every output time it forms th
 max |p - rho g (H - y)| / (rho g H) over all particles (rho = g = 1, H = 1: the height of the fluid
 region of the case) and the largest speed max |u| / sqrt(g H); it prints both, and fails if the
 pressure error of the last output exceeds P_BOUND, if any speed exceeds SPEED_BOUND, if the run
-does not end normally, or if no particle is flagged as free surface after the start. Prints one
-line per output time.
+does not end normally, or if after the start no particle, or a particle more than 0.01 H below
+the highest one, is flagged as free surface (at rest the surface is the top row). Prints one line
+per output time.
 """
 
 import os
@@ -41,7 +42,11 @@ def main():
     result = subprocess.run(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             timeout=int(os.environ.get("VEISPH_TEST_TIMEOUT", "600")))
     if result.returncode != 0:
-        fail("run failed (exit %d):\n%s" % (result.returncode, result.stdout[-3000:]))
+        # (the reason, not mpirun's report of the exit code)
+        lines = result.stdout.splitlines()
+        where = [k for k, line in enumerate(lines) if "veisph: " in line and ("failed" in line or "error" in line)]
+        fail("run failed (exit %d):\n%s" % (result.returncode, "\n".join(lines[where[0]:where[0] + 6] if where else
+                                                                       lines[-20:])))
     worst_speed, p_error = 0.0, None
     for i, t in enumerate(vo.times(out)):
         data = vo.read(out, i)
@@ -58,6 +63,8 @@ def main():
         if i > 0:
             if surface.sum() == 0:
                 fail("no free-surface particle at t = %g" % t)
+            if lowest < y.max() - 0.01 * H:
+                fail("a free-surface particle at y = %.4f, below the top row (%.4f) at t = %g" % (lowest, y.max(), t))
     if p_error is None:
         fail("no output")
     if not p_error <= float(p_bound):

@@ -71,7 +71,10 @@ namespace veisph
       return n_global_surface;
     }
 
-    /** Keep only the part of @p delta_r along the surface for the surface particles. */
+    /**
+     * Keep only the part of @p delta_r along the surface (normal to n_i) for the particles on the
+     * surface and within one kernel support of it (a surface particle among their neighbours).
+     */
     void
     restrict_shifting(std::vector<Vector2> &delta_r) const;
 
@@ -91,9 +94,11 @@ namespace veisph
     std::vector<char>     flag;
     /** Outward unit normal of every owned particle. */
     std::vector<Vector2> normal;
-    std::vector<double>  ghost_values;
-    unsigned int         n_global_surface = 0;
-    unsigned int         local_escapees   = 0;
+    /** Per owned particle: 1 on the surface or within one kernel support of a surface particle. */
+    std::vector<char>   near;
+    std::vector<double> ghost_values;
+    unsigned int        n_global_surface = 0;
+    unsigned int        local_escapees   = 0;
   };
 } // namespace veisph
 
