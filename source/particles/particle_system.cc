@@ -118,14 +118,16 @@ namespace veisph
 
 
 
-  void
-  ParticleSystem::create_lattice(const std::function<bool(const Point2 &)> &is_fluid)
+  std::size_t
+  ParticleSystem::create_lattice(const std::function<bool(const Point2 &)> &is_fluid,
+                                 const std::function<bool(const Point2 &)> &in_domain)
   {
-    const Geometry    &g  = *impl->geometry;
-    const double       dx = impl->spacing;
-    const Point2       x0 = g.lower();
-    const unsigned int nx = static_cast<unsigned int>(std::ceil((g.upper()[0] - x0[0]) / dx - 1e-9));
-    const unsigned int ny = static_cast<unsigned int>(std::ceil((g.upper()[1] - x0[1]) / dx - 1e-9));
+    std::size_t        n_empty = 0;
+    const Geometry    &g       = *impl->geometry;
+    const double       dx      = impl->spacing;
+    const Point2       x0      = g.lower();
+    const unsigned int nx      = static_cast<unsigned int>(std::ceil((g.upper()[0] - x0[0]) / dx - 1e-9));
+    const unsigned int ny      = static_cast<unsigned int>(std::ceil((g.upper()[1] - x0[1]) / dx - 1e-9));
     AssertThrow(static_cast<double>(nx) * ny < 4.0e9, ExcMessage("Too many lattice points for 32-bit particle ids."));
     std::vector<double> props(impl->layout.n_properties);
     for (const auto &cell : impl->triangulation.active_cell_iterators())
@@ -146,7 +148,12 @@ namespace veisph
                     break;
                   const Point2 p(x, y);
                   if (!is_fluid(p))
-                    continue;
+                    {
+                      // (evaluated only where there is no fluid: nothing for a domain filled with fluid)
+                      if (in_domain && in_domain(p))
+                        ++n_empty;
+                      continue;
+                    }
                   impl->layout.initialise(p, props.data());
                   const Point2 ref = impl->mapping.transform_real_to_unit_cell(cell, p);
                   impl->handler->insert_particle(p, ref, i + static_cast<types::particle_index>(nx) * j, cell,
@@ -156,6 +163,7 @@ namespace veisph
         }
     impl->handler->update_cached_numbers();
     impl->expected_global = impl->handler->n_global_particles();
+    return Utilities::MPI::sum(n_empty, impl->communicator);
   }
 
 

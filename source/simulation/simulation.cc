@@ -117,8 +117,6 @@ namespace veisph
     const auto   is_fluid     = [&](const Point2 &x) {
       return geometry->in_fluid(x, clearance) && fluid_region->value(x) > 0;
     };
-    if (prm.checkpoint.resume.empty() && !free_surface)
-      check_fluid_fills_domain([&](const Point2 &x) { return geometry->in_fluid(x, clearance); }, is_fluid);
     if (prm.checkpoint.resume.empty())
       check_problem_size(*geometry, dx, estimate_particle_count(*geometry, dx, is_fluid), layout.n_properties,
                          communicator, prm.source);
@@ -130,7 +128,15 @@ namespace veisph
         checkpointer.resume(prm.checkpoint.resume, prm.source, run, pcout);
       }
     else
-      particles->create_lattice(is_fluid);
+      {
+        // a scene without a free surface must fill its domain (the lattice's empty points are
+        // counted only there)
+        const auto        in_domain = [&](const Point2 &x) { return geometry->in_fluid(x, clearance); };
+        const std::size_t n_empty   = free_surface ? particles->create_lattice(is_fluid) :
+                                                     particles->create_lattice(is_fluid, in_domain);
+        if (n_empty > 0 && particles->n_global_particles() > 0)
+          refuse_partial_fill(n_empty, particles->n_global_particles());
+      }
     if (particles->n_global_particles() == 0)
       throw InputError("Invalid input in " + prm.source +
                        ": no fluid particle was created; check 'Initial conditions/Fluid region' and the geometry");
@@ -188,30 +194,12 @@ namespace veisph
 
 
   void
-  Simulation::Implementation::check_fluid_fills_domain(const std::function<bool(const Point2 &)> &in_domain,
-                                                       const std::function<bool(const Point2 &)> &is_fluid) const
+  Simulation::Implementation::refuse_partial_fill(const std::size_t n_empty, const std::size_t n_fluid) const
   {
-    // the lattice of ParticleSystem::create_lattice(), every point on every rank (cheap beside the run)
-    const Point2       x0       = geometry->lower();
-    const unsigned int nx       = static_cast<unsigned int>(std::ceil((geometry->upper()[0] - x0[0]) / dx - 1e-9));
-    const unsigned int ny       = static_cast<unsigned int>(std::ceil((geometry->upper()[1] - x0[1]) / dx - 1e-9));
-    std::size_t        n_domain = 0, n_fluid = 0;
-    for (unsigned int j = 0; j < ny; ++j)
-      for (unsigned int i = 0; i < nx; ++i)
-        {
-          const Point2 x(x0[0] + (i + 0.5) * dx, x0[1] + (j + 0.5) * dx);
-          if (!in_domain(x))
-            continue;
-          ++n_domain;
-          n_fluid += is_fluid(x) ? 1 : 0;
-        }
-    // (no fluid at all: the message of the lattice's check)
-    if (n_fluid == 0 || n_fluid == n_domain)
-      return;
+    const std::size_t  n_domain = n_empty + n_fluid;
     std::ostringstream what;
-    what << "'" << parameters.initial_conditions.fluid_region << "' leaves " << n_domain - n_fluid << " of the "
-         << n_domain << " lattice points of the domain without fluid (" << std::setprecision(3)
-         << 100.0 * (n_domain - n_fluid) / n_domain
+    what << "'" << parameters.initial_conditions.fluid_region << "' leaves " << n_empty << " of the " << n_domain
+         << " lattice points of the domain without fluid (" << std::setprecision(3) << 100.0 * n_empty / n_domain
          << "% of its area), but the scene has no free surface, and nothing would hold the fluid's surface "
             "(the pressure has no condition there). Fill the domain (Fluid region = 1, the geometry's walls "
             "and periodic sides all round), or declare the free surface: 'subsection Free surface', "

@@ -52,13 +52,13 @@ namespace veisph
     void
     read_injected_fault();
     /**
-     * Refuse a fluid region that leaves lattice points of the domain empty
-     * in a scene without a free surface (nothing would hold the fluid's
-     * surface: the pressure has no condition there).
+     * Refuse a fluid region that leaves @p n_empty lattice points of the
+     * domain empty beside its @p n_fluid particles, in a scene without a
+     * free surface (nothing would hold the fluid's surface: the pressure has
+     * no condition there). Every rank throws the same InputError.
      */
-    void
-    check_fluid_fills_domain(const std::function<bool(const Point2 &)> &in_domain,
-                             const std::function<bool(const Point2 &)> &is_fluid) const;
+    [[noreturn]] void
+    refuse_partial_fill(const std::size_t n_empty, const std::size_t n_fluid) const;
     /** Create the output directory (rank 0; the verdict shared) and write original.prm and used.prm. */
     void
     prepare_output_directory(const std::string &original_input, const std::string &used_parameters);

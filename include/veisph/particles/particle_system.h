@@ -47,10 +47,14 @@ namespace veisph
      * Fill the fluid region with a lattice x = lower + (i + 1/2, j + 1/2) dx,
      * keeping the points where @p is_fluid holds, with the initial values of
      * the layout's fields (PropertyLayout::initialise()). Particle ids are
-     * the lattice indices, independent of the partition.
+     * the lattice indices, independent of the partition. Returns the number
+     * of lattice points on all ranks where @p in_domain holds but
+     * @p is_fluid does not (0 without @p in_domain; evaluated only where
+     * @p is_fluid fails). Collective.
      */
-    void
-    create_lattice(const std::function<bool(const Point2 &)> &is_fluid);
+    std::size_t
+    create_lattice(const std::function<bool(const Point2 &)> &is_fluid,
+                   const std::function<bool(const Point2 &)> &in_domain = {});
 
     /** Number of particles over all ranks. */
     unsigned int
