@@ -14,6 +14,8 @@
 
 #include "simulation_implementation.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -82,10 +84,13 @@ namespace veisph
     body_force         = std::make_unique<BodyForce>(prm.physics.body_force);
     shifting           = std::make_unique<Shifting>(communicator, prm.shifting, kernel, dx);
 
+    read_injected_fault();
     geometry = prm.geometry.make_geometry(prm.source);
     geometry->check_resolution(kernel.support_radius(), dx);
     if (prm.flow_rate.enabled())
       flow_rate = std::make_unique<FlowRateControl>(communicator, prm.flow_rate, *geometry, volume, prm.source);
+    if (prm.free_surface.enable)
+      free_surface = std::make_unique<FreeSurface>(communicator, prm.free_surface, kernel, volume);
     if (prm.temperature.enable)
       temperature = std::make_unique<Temperature>(communicator, prm.temperature, prm.physics, *geometry,
                                                   prm.physics.ale_correction && shifting->enabled(), dx);
@@ -126,7 +131,15 @@ namespace veisph
         checkpointer.resume(prm.checkpoint.resume, prm.source, run, pcout);
       }
     else
-      particles->create_lattice(is_fluid);
+      {
+        // a scene without a free surface must fill its domain (the lattice's empty points are
+        // counted only there)
+        const auto        in_domain = [&](const Point2 &x) { return geometry->in_fluid(x, clearance); };
+        const std::size_t n_empty   = free_surface ? particles->create_lattice(is_fluid) :
+                                                     particles->create_lattice(is_fluid, in_domain);
+        if (n_empty > 0 && particles->n_global_particles() > 0)
+          refuse_partial_fill(n_empty, particles->n_global_particles());
+      }
     if (particles->n_global_particles() == 0)
       throw InputError("Invalid input in " + prm.source +
                        ": no fluid particle was created; check 'Initial conditions/Fluid region' and the geometry");
@@ -157,6 +170,51 @@ namespace veisph
       balance_load();
     wall_clock.restart();
     checkpointer.restart_clock(0);
+  }
+
+
+
+  void
+  Simulation::Implementation::read_injected_fault()
+  {
+    // VEISPH_INJECT_FAULT=delete-particles:S (tests of the failure path only)
+    const char *fault = std::getenv("VEISPH_INJECT_FAULT");
+    if (fault == nullptr || *fault == 0)
+      return;
+    const std::string text(fault), prefix("delete-particles:");
+    unsigned long     step = 0;
+    if (text.compare(0, prefix.size(), prefix) == 0)
+      {
+        try
+          {
+            step = std::stoul(text.substr(prefix.size()));
+          }
+        catch (const std::exception &)
+          {
+            step = 0;
+          }
+      }
+    if (step == 0)
+      throw InputError("Invalid environment variable VEISPH_INJECT_FAULT = '" + text +
+                       "': allowed is 'delete-particles:S', S a step number >= 1 (a fault injected for tests)");
+    inject_delete_step = static_cast<unsigned int>(step);
+    pcout << "VEISPH_INJECT_FAULT: every third particle will be deleted in step " << inject_delete_step << std::endl;
+  }
+
+
+
+  void
+  Simulation::Implementation::refuse_partial_fill(const std::size_t n_empty, const std::size_t n_fluid) const
+  {
+    const std::size_t  n_domain = n_empty + n_fluid;
+    std::ostringstream what;
+    what << "'" << parameters.initial_conditions.fluid_region << "' leaves " << n_empty << " of the " << n_domain
+         << " lattice points of the domain without fluid (" << std::setprecision(3) << 100.0 * n_empty / n_domain
+         << "% of its area), but the scene has no free surface, and nothing would hold the fluid's surface "
+            "(the pressure has no condition there). Fill the domain (Fluid region = 1, the geometry's walls "
+            "and periodic sides all round), or declare the free surface: 'subsection Free surface', "
+            "'set Enable = true'";
+    input_error(parameters.source, "Initial conditions", "Fluid region", what.str());
   }
 
 
@@ -227,6 +285,9 @@ namespace veisph
     // the temperature
     if (temperature)
       temperature->declare_fields(layout);
+    // the free surface
+    if (free_surface)
+      free_surface->declare_fields(layout);
   }
 
 
@@ -253,6 +314,8 @@ namespace veisph
       flow_rate->declare_statistics(statistics);
     if (temperature)
       temperature->declare_statistics(statistics, real);
+    if (free_surface)
+      free_surface->declare_statistics(statistics);
   }
 
 
@@ -282,6 +345,10 @@ namespace veisph
     if (temperature)
       pcout << "  temperature: Ra = " << prm.physics.rayleigh_number << ", Pr = " << prm.physics.prandtl_number
             << ", diffusivity 1/sqrt(Ra Pr) = " << temperature->diffusivity() << "\n";
+    if (free_surface && prm.discretisation.pressure_laplacian == operators::LaplacianType::morris)
+      pcout << "  Warning: a free surface with the Morris pressure Laplacian ('Discretisation/Pressure Laplacian'): "
+               "it is not exact for linear fields under the surface, where the kernel support is cut off, and the "
+               "hydrostatic column blows up with it (doc/cases.md); use 'consistent'\n";
     pcout << "  time step: "
           << time_step->describe_limits(real, layout.n_properties, velocity_offset, *body_force, state.time) << "\n"
           << "  output in " << prm.output.directory << std::endl;

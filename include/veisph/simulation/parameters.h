@@ -12,6 +12,7 @@
 #include <veisph/pressure/pressure_solver_parameters.h>
 #include <veisph/rheology/rheology_parameters.h>
 #include <veisph/simulation/flow_rate_control.h>
+#include <veisph/simulation/free_surface_parameters.h>
 #include <veisph/simulation/initial_conditions.h>
 #include <veisph/simulation/shifting_parameters.h>
 #include <veisph/simulation/time_parameters.h>
@@ -54,6 +55,7 @@ namespace veisph
     ParallelParameters       parallel;
     CheckpointParameters     checkpoint;
     TemperatureParameters    temperature;
+    FreeSurfaceParameters    free_surface;
 
     /** Name of the input (file name or "<default case>") for messages. */
     std::string source = "<input>";
