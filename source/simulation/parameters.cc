@@ -18,6 +18,7 @@ namespace veisph
     InitialConditions::declare(prm);
     GeometryParameters::declare(prm);
     PressureSolverParameters::declare(prm);
+    ViscousSolverParameters::declare(prm);
     ShiftingParameters::declare(prm);
     OutputParameters::declare(prm);
     ParallelParameters::declare(prm);
@@ -38,6 +39,7 @@ namespace veisph
     initial_conditions.parse(prm, source);
     geometry.parse(prm, source);
     pressure_solver.parse(prm, source, discretisation, geometry);
+    viscous_solver.parse(prm, source);
     shifting.parse(prm, source);
     output.parse(prm, source);
     parallel.parse(prm);

@@ -87,8 +87,10 @@ namespace veisph
     if (prm.temperature.enable)
       temperature = std::make_unique<Temperature>(communicator, prm.temperature, prm.physics, *geometry,
                                                   prm.physics.ale_correction && shifting->enabled(), dx);
-    // the temperature's Laplacian uses the viscous term's stored weights
-    store_laplacian = same_laplacian || temperature;
+    // the temperature's Laplacian and the implicit viscous step use the viscous term's stored weights
+    if (prm.time.viscous_scheme != ViscousScheme::explicit_euler)
+      viscous_solver = std::make_unique<ViscousSolver>(communicator, prm.viscous_solver);
+    store_laplacian = same_laplacian || temperature || viscous_solver;
     time_step       = std::make_unique<TimeStepControl>(communicator, prm.time, h, viscosity,
                                                   polymer ? polymer->elastic_wave_speed() : 0.0,
                                                   prm.rheology.conformation_diffusivity,
@@ -229,6 +231,11 @@ namespace veisph
     statistics.add_integer_column("particles", [this]() { return particles->n_global_particles(); });
     statistics.add_integer_column("ppe_iterations", [this]() { return last_solve.iterations; });
     statistics.add_column("ppe_residual", 4, [this]() { return last_solve.residual; });
+    if (viscous_solver)
+      {
+        statistics.add_integer_column("viscous_iterations", [this]() { return last_viscous_solve.iterations; });
+        statistics.add_column("viscous_residual", 4, [this]() { return last_viscous_solve.residual; });
+      }
     statistics.add_column("kinetic_energy", 10, [this]() { return kinetic_energy; });
     statistics.add_column("max_speed", 10, [this]() { return max_speed; });
     statistics.add_column("max_shift", 4, [this]() { return max_shift; });
@@ -269,6 +276,11 @@ namespace veisph
     if (temperature)
       pcout << "  temperature: Ra = " << prm.physics.rayleigh_number << ", Pr = " << prm.physics.prandtl_number
             << ", diffusivity 1/sqrt(Ra Pr) = " << temperature->diffusivity() << "\n";
+    if (viscous_solver)
+      pcout << "  viscous step: " << viscous_scheme_names.name(prm.time.viscous_scheme) << ", "
+            << viscous_krylov_method_names.name(prm.viscous_solver.method) << " + "
+            << preconditioner_names.name(prm.viscous_solver.preconditioner) << ", tolerance "
+            << prm.viscous_solver.tolerance << "\n";
     pcout << "  time step: "
           << time_step->describe_limits(real, layout.n_properties, velocity_offset, *body_force, state.time) << "\n"
           << "  output in " << prm.output.directory << std::endl;

@@ -23,6 +23,7 @@
 #include <veisph/io/statistics_table.h>
 #include <veisph/particles/particle_system.h>
 #include <veisph/pressure/pressure_solver.h>
+#include <veisph/pressure/viscous_solver.h>
 #include <veisph/rheology/polymer_stress.h>
 #include <veisph/simulation/parameters.h>
 #include <veisph/simulation/probes.h>
@@ -125,6 +126,13 @@ namespace veisph
      */
     void
     predict_velocity(const double dt);
+    /**
+     * 10a. The implicit viscous step (before the prediction's section): u* of
+     * the owned particles from (I - c nu <lap>) u* = u^n + dt [polymer force]
+     * (+ the ALE term; Crank-Nicolson: + dt nu/2 lap u^n), c = dt or dt/2.
+     */
+    void
+    solve_viscous(const double dt);
     /** 11. The pressure Poisson equation. */
     void
     solve_pressure(const double t_new);
@@ -144,7 +152,9 @@ namespace veisph
     Parameters                           parameters;
     Kernel                               kernel;
     PressureSolver                       pressure_solver;
-    dealii::Timer                        wall_clock;
+    /** The implicit viscous step's solver (nullptr: 'Time/Viscous scheme = explicit'). */
+    std::unique_ptr<ViscousSolver> viscous_solver;
+    dealii::Timer                  wall_clock;
 
     // physics
     /** dx, h, V = dx^2; viscosity: the total 1/Re; momentum_viscosity: the predictor's. */
@@ -201,6 +211,7 @@ namespace veisph
     NeighbourList neighbours;
     /** Per step, for statistics.csv. */
     PressureSolver::Result last_solve;
+    ViscousSolver::Result  last_viscous_solve;
     double                 max_shift = 0;
     unsigned int           n_mirrors = 0;
     /** Kinetic energy and max |u| of the last statistics row. */
@@ -208,7 +219,7 @@ namespace veisph
     double row_wall = 0;
     /** Verlet: the weight of the pressure gradient of the step's start (0: an Euler step). */
     double               start_weight = 0;
-    std::vector<Vector2> u_old, u_star, u_cand, delta_r, lap_u, grad_p;
+    std::vector<Vector2> u_old, u_star, u_cand, delta_r, lap_u, grad_p, viscous_rhs, accelerations;
     std::vector<Matrix2> grad_u;
     std::vector<double>  div_u, pressure, p_cand;
     std::vector<Point2>  x_old;

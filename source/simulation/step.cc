@@ -10,6 +10,7 @@
 
 #include "simulation_implementation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -233,21 +234,88 @@ namespace veisph
 
 
   void
+  Simulation::Implementation::solve_viscous(const double dt)
+  {
+    const unsigned int n_local = real.n_local;
+    const bool         ale     = parameters.physics.ale_correction && shifting->enabled();
+    // backward Euler: (I - dt nu L) u* = u^n + dt F; Crank-Nicolson:
+    // (I - dt/2 nu L) u* = u^n + dt/2 nu L u^n + dt F (F: the explicit forces)
+    const bool   crank_nicolson = parameters.time.viscous_scheme == ViscousScheme::crank_nicolson;
+    const double weight         = crank_nicolson ? 0.5 : 1.0;
+    viscous_rhs.resize(n_local);
+    for (unsigned int i = 0; i < n_local; ++i)
+      {
+        viscous_rhs[i] = u_old[i];
+        if (crank_nicolson)
+          viscous_rhs[i] += (1 - weight) * dt * momentum_viscosity * lap_u[i];
+        if (polymer)
+          viscous_rhs[i] += dt * polymer->force()[i];
+        if (ale)
+          viscous_rhs[i] += grad_u[i] * delta_r[i];
+      }
+    // The mirrors impose the wall velocity on the unknown of the system, so
+    // it must be the velocity of the step's end as far as it is known:
+    // u* + dt a with the acceleration a = f^{n+1} (+ theta^n e_y) - <grad p>^n
+    // that the projection adds (grad p^n where it is stored, Verlet and the
+    // wall-curvature correction). Solved for u* alone, the walls would hold
+    // u* = u_w and u^{n+1} = u_w + dt f, a slip of order dt (9% of the
+    // centre-line speed in the Poiseuille start-up at dt = 0.0225).
+    body_force->set_time(state.time + dt);
+    const unsigned int np = layout.n_properties;
+    accelerations.resize(n_local);
+    for (unsigned int i = 0; i < n_local; ++i)
+      {
+        Vector2 a = body_force->value(real.position[i]);
+        if (temperature)
+          a[1] += temperature->start_temperature()[i];
+        if (store_pressure_gradient)
+          {
+            const double *g = &real.properties[std::size_t(i) * np + pressure_gradient_offset];
+            a -= Vector2({g[0], g[1]});
+          }
+        accelerations[i] = dt * a;
+        viscous_rhs[i] += accelerations[i];
+      }
+    // the initial guess: the right-hand side
+    u_star.resize(real.size());
+    std::copy(viscous_rhs.begin(), viscous_rhs.end(), u_star.begin());
+    last_viscous_solve = viscous_solver->solve(neighbours, candidates, real.row, weight * dt * momentum_viscosity,
+                                               viscous_rhs, u_star, *timer);
+    for (unsigned int i = 0; i < n_local; ++i)
+      u_star[i] -= accelerations[i];
+    if (!last_viscous_solve.converged)
+      {
+        // the residual is global: every rank decides alike
+        std::ostringstream message;
+        message << "viscous solve did not converge at step " << state.step + 1 << ", t = " << state.time + dt << ": "
+                << last_viscous_solve.iterations << " iterations, relative residual " << last_viscous_solve.residual
+                << " > tolerance " << parameters.viscous_solver.tolerance
+                << " (subsection Viscous solver: 'Tolerance', 'Maximum iterations', 'Method', 'Preconditioner')";
+        throw RunFailure(message.str());
+      }
+  }
+
+
+
+  void
   Simulation::Implementation::predict_velocity(const double dt)
   {
+    if (viscous_solver)
+      solve_viscous(dt);
     TimerOutput::Scope scope(*timer, "prediction");
     const unsigned int n_local = real.n_local;
     // the ALE term u_s . grad u^n of the shifting
     const bool ale = parameters.physics.ale_correction && shifting->enabled();
     u_star.resize(real.size());
-    for (unsigned int i = 0; i < n_local; ++i)
-      {
-        u_star[i] = u_old[i] + dt * momentum_viscosity * lap_u[i];
-        if (polymer)
-          u_star[i] += dt * polymer->force()[i];
-        if (ale)
-          u_star[i] += grad_u[i] * delta_r[i];
-      }
+    if (!viscous_solver)
+      for (unsigned int i = 0; i < n_local; ++i)
+        {
+          u_star[i] = u_old[i] + dt * momentum_viscosity * lap_u[i];
+          if (polymer)
+            u_star[i] += dt * polymer->force()[i];
+          if (ale)
+            u_star[i] += grad_u[i] * delta_r[i];
+        }
     particles->update_ghosts(u_star);
     candidates.expand_velocity(u_star, u_cand);
     operators::divergence(neighbours, u_cand, div_u);

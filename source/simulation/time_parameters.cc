@@ -11,7 +11,10 @@ namespace veisph
   using dealii::ParameterHandler;
   namespace Patterns = dealii::Patterns;
 
-  const Selection<TimeScheme> time_scheme_names{{"euler", TimeScheme::euler}, {"verlet", TimeScheme::verlet}};
+  const Selection<TimeScheme>    time_scheme_names{{"euler", TimeScheme::euler}, {"verlet", TimeScheme::verlet}};
+  const Selection<ViscousScheme> viscous_scheme_names{{"explicit", ViscousScheme::explicit_euler},
+                                                      {"implicit", ViscousScheme::backward_euler},
+                                                      {"crank-nicolson", ViscousScheme::crank_nicolson}};
 
 
 
@@ -45,6 +48,15 @@ namespace veisph
                         "start's acceleration f - grad p (same cost; the stored pressure gradient takes 16 B per "
                         "copy of the properties, about 50 B per particle; the first step of a run is an 'euler' "
                         "step; the default). doc/design.md, 'Velocity-Verlet projection'.");
+      prm.declare_entry("Viscous scheme", "explicit", Patterns::Selection(viscous_scheme_names.pattern()),
+                        "The solvent viscous term of the prediction. 'explicit': nu lap u^n (forward Euler; dt <= "
+                        "C_visc h^2/nu applies; the default). 'implicit': backward Euler, u* - dt nu lap u* = u^n + "
+                        "dt (other forces), one vector Helmholtz system per step over both velocity components, "
+                        "with the viscous Laplacian's weights and the mirrors' velocity maps (subsection Viscous "
+                        "solver); the viscous limit is dropped, so the CFL, body-force and elastic-wave limits set "
+                        "dt. 'crank-nicolson': the same system with dt/2 and the explicit half nu lap u^n/2 on the "
+                        "right-hand side (second order in the viscous term, not damped for large dt nu/h^2). "
+                        "doc/design.md, 'Implicit viscous step'.");
     }
     prm.leave_subsection();
   }
@@ -64,6 +76,7 @@ namespace veisph
     maximum_speed       = prm.get_double("Maximum speed");
     maximum_steps       = prm.get_integer("Maximum steps");
     scheme              = time_scheme_names.parse(prm.get("Scheme"));
+    viscous_scheme      = viscous_scheme_names.parse(prm.get("Viscous scheme"));
     prm.leave_subsection();
     require_positive(cfl_coefficient, source, "Time", "CFL coefficient");
     require_positive(viscous_coefficient, source, "Time", "Viscous coefficient");

@@ -56,7 +56,10 @@ namespace veisph
   TimeStepControl::limits(const double umax, const double fmax) const
   {
     const auto        &t = parameters;
-    std::vector<Limit> result{{"viscous", t.viscous_coefficient * h * h / viscosity}};
+    std::vector<Limit> result;
+    // (an implicit viscous step is stable at any dt: no viscous limit)
+    if (t.viscous_scheme == ViscousScheme::explicit_euler)
+      result.push_back({"viscous", t.viscous_coefficient * h * h / viscosity});
     if (umax > 0)
       result.push_back({"CFL", t.cfl_coefficient * h / std::max(umax, 1e-10)});
     if (fmax > 0)

@@ -10,6 +10,7 @@
 #include <veisph/io/output_parameters.h>
 #include <veisph/particles/parallel_parameters.h>
 #include <veisph/pressure/pressure_solver_parameters.h>
+#include <veisph/pressure/viscous_solver_parameters.h>
 #include <veisph/rheology/rheology_parameters.h>
 #include <veisph/simulation/initial_conditions.h>
 #include <veisph/simulation/shifting_parameters.h>
@@ -46,11 +47,13 @@ namespace veisph
     InitialConditions        initial_conditions;
     GeometryParameters       geometry;
     PressureSolverParameters pressure_solver;
-    ShiftingParameters       shifting;
-    OutputParameters         output;
-    ParallelParameters       parallel;
-    CheckpointParameters     checkpoint;
-    TemperatureParameters    temperature;
+    /** The linear solver of the implicit viscous step ('Time/Viscous scheme'). */
+    ViscousSolverParameters viscous_solver;
+    ShiftingParameters      shifting;
+    OutputParameters        output;
+    ParallelParameters      parallel;
+    CheckpointParameters    checkpoint;
+    TemperatureParameters   temperature;
 
     /** Name of the input (file name or "<default case>") for messages. */
     std::string source = "<input>";

@@ -27,6 +27,20 @@ namespace veisph
   /** The names of TimeScheme in the case file. */
   extern const Selection<TimeScheme> time_scheme_names;
 
+  /** How the prediction treats the solvent viscous term ('Time/Viscous scheme'). */
+  enum class ViscousScheme
+  {
+    /** Forward Euler, nu lap u^n (the viscous time-step limit applies). */
+    explicit_euler,
+    /** Backward Euler, nu lap u*: one vector Helmholtz system per step (ViscousSolver). */
+    backward_euler,
+    /** Crank-Nicolson, nu (lap u^n + lap u*)/2: the same system with dt/2. */
+    crank_nicolson
+  };
+
+  /** The names of ViscousScheme in the case file: "explicit", "implicit", "crank-nicolson". */
+  extern const Selection<ViscousScheme> viscous_scheme_names;
+
   /** Subsection Time: the end of the run and the time-step limits. */
   struct TimeParameters
   {
@@ -39,6 +53,8 @@ namespace veisph
     double       maximum_time_step   = 1.0;
     unsigned int maximum_steps       = 0;
     TimeScheme   scheme              = TimeScheme::verlet;
+    /** The solvent viscous term; with an implicit scheme the viscous limit does not apply. */
+    ViscousScheme viscous_scheme = ViscousScheme::explicit_euler;
 
     /** Declare the entries of subsection Time. */
     static void

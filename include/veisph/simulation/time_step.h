@@ -31,7 +31,8 @@ namespace veisph
    * with nu = 1/Re, c_e the elastic shear-wave speed of a viscoelastic
    * scene, kappa its conformation diffusivity and kappa_T = 1/sqrt(Ra Pr)
    * the thermal diffusivity of a scene with temperature, then clipped to land on
-   * the next output time and the end time.
+   * the next output time and the end time. With an implicit viscous scheme
+   * ('Time/Viscous scheme') the viscous limit C_visc h^2 / nu is left out.
    */
   class TimeStepControl
   {
