@@ -16,6 +16,9 @@
 
 #include <veisph/pressure/viscous_solver.h>
 
+#include <Epetra_CrsMatrix.h>
+#include <Epetra_Map.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -38,7 +41,11 @@ namespace veisph
 
     /** Write the rows into the matrix, rebuilding its structure if a row's columns changed. Collective. */
     bool
-    fill_matrix(const unsigned int offset);
+    fill_matrix(const unsigned int offset, const std::vector<unsigned int> &rows);
+
+    /** Write the rows' values into the current structure; false if an entry is missing (or, for AMG, extra). */
+    bool
+    write_values(const std::vector<unsigned int> &rows);
 
     /** The Krylov solve with restarts while the true residual misses the tolerance. Collective. */
     void
@@ -59,15 +66,18 @@ namespace veisph
     TrilinosWrappers::PreconditionAMG    amg;
     bool                                 have_vectors = false, have_structure = false;
     unsigned int                         previous_offset = 0, previous_n_global = 0;
-    std::vector<std::size_t>             block_start, previous_block_start;
-    std::vector<unsigned int>            block_column, previous_block_column;
+    /** Per row of assemble_rows(): its blocks [block_start[q], block_start[q+1]), their source real particles. */
+    std::vector<std::size_t>  block_start;
+    std::vector<unsigned int> block_source;
+    /** Whether a block has off-diagonal entries (else the structure holds only its diagonal). */
+    std::vector<bool>                    block_coupled;
+    std::vector<int>                     column_of_real, position_of_column;
     std::vector<Matrix2>                 block;
     std::vector<Vector2>                 rhs_values;
     std::vector<int>                     slot_of_real;
     std::vector<unsigned int>            row_sources, order, particle_of_row;
     std::vector<Matrix2>                 row_blocks;
     std::vector<types::global_dof_index> columns;
-    std::vector<double>                  values;
   };
 
 
@@ -103,7 +113,7 @@ namespace veisph
       TimerOutput::Scope scope(timer, "viscous assembly");
       d.update_partition(n_local, offset, n_global);
       d.assemble_rows(nl, candidates, rows, coefficient, rhs, offset);
-      result.structure_rebuilt = d.fill_matrix(offset);
+      result.structure_rebuilt = d.fill_matrix(offset, rows);
       double *b                = d.rhs.begin();
       double *x                = d.solution.begin();
       for (unsigned int i = 0; i < n_local; ++i)
@@ -160,7 +170,8 @@ namespace veisph
     const unsigned int n_local = nl.n_particles();
     slot_of_real.assign(rows.size(), -1);
     block_start.assign(1, 0);
-    block_column.clear();
+    block_source.clear();
+    block_coupled.clear();
     block.clear();
     rhs_values.resize(n_local);
     // rows in their global order, so that the structure does not depend on
@@ -207,10 +218,12 @@ namespace veisph
         });
         for (const unsigned int p : order)
           {
-            block_column.push_back(rows[row_sources[p]]);
+            block_source.push_back(row_sources[p]);
             block.push_back(row_blocks[p]);
+            // (the two components couple only through mirrors whose map is not diagonal)
+            block_coupled.push_back(row_blocks[p][0][1] != 0 || row_blocks[p][1][0] != 0);
           }
-        block_start.push_back(block_column.size());
+        block_start.push_back(block_source.size());
         for (const unsigned int s : row_sources)
           slot_of_real[s] = -1;
       }
@@ -219,50 +232,91 @@ namespace veisph
 
 
   bool
-  ViscousSolver::Implementation::fill_matrix(const unsigned int offset)
+  ViscousSolver::Implementation::fill_matrix(const unsigned int offset, const std::vector<unsigned int> &rows)
   {
+    // The structure is kept while every row finds its columns in it (with
+    // Jacobi it may hold more: a stored zero changes neither the products
+    // nor the diagonal; AMG's aggregation sees the graph, so it gets the
+    // rows' own columns), as PpeMatrix keeps the PPE's. Decided together:
+    // the rebuild is collective.
+    int changed = (!have_structure || !write_values(rows)) ? 1 : 0;
+    changed     = Utilities::MPI::max(changed, comm);
+    if (!changed)
+      return false;
+    amg.clear();
+    jacobi.clear();
+    matrix.clear();
+    TrilinosWrappers::SparsityPattern sparsity(owned, comm);
+    const unsigned int                n_local = block_start.size() - 1;
+    for (unsigned int q = 0; q < n_local; ++q)
+      for (unsigned int a = 0; a < dim; ++a)
+        {
+          columns.clear();
+          for (std::size_t p = block_start[q]; p < block_start[q + 1]; ++p)
+            for (unsigned int e = 0; e < dim; ++e)
+              if (e == a || block_coupled[p])
+                columns.push_back(2 * types::global_dof_index(rows[block_source[p]]) + e);
+          sparsity.add_entries(2 * types::global_dof_index(offset + q) + a, columns.begin(), columns.end(), true);
+        }
+    sparsity.compress();
+    matrix.reinit(sparsity);
+    have_structure     = true;
+    const bool written = write_values(rows);
+    AssertThrow(written, ExcInternalError());
+    return true;
+  }
+
+
+
+  bool
+  ViscousSolver::Implementation::write_values(const std::vector<unsigned int> &rows)
+  {
+    const Epetra_CrsMatrix &A = matrix.trilinos_matrix();
+    int                    *ptr;
+    int                    *ind;
+    double                 *val;
+    A.ExtractCrsDataPointers(ptr, ind, val);
+    const Epetra_Map &col_map = A.ColMap();
+    const Epetra_Map &row_map = A.RowMap();
+    // the matrix's local column of each component of every real particle (-1: none)
+    column_of_real.resize(2 * rows.size());
+    for (std::size_t c = 0; c < rows.size(); ++c)
+      for (unsigned int e = 0; e < dim; ++e)
+        column_of_real[2 * c + e] = col_map.LID(static_cast<int>(2 * rows[c] + e));
+    position_of_column.assign(col_map.NumMyElements(), -1);
+    std::fill(val, val + ptr[A.NumMyRows()], 0.0);
+    const bool         exact   = parameters.preconditioner == Preconditioner::amg;
     const unsigned int n_local = block_start.size() - 1;
-    const int          changed = Utilities::MPI::max(
-               (!have_structure || block_start != previous_block_start || block_column != previous_block_column) ? 1 : 0, comm);
-    if (changed)
-      {
-        amg.clear();
-        jacobi.clear();
-        matrix.clear();
-        TrilinosWrappers::SparsityPattern sparsity(owned, comm);
-        for (unsigned int i = 0; i < n_local; ++i)
-          {
-            columns.clear();
-            for (std::size_t p = block_start[i]; p < block_start[i + 1]; ++p)
-              for (unsigned int e = 0; e < dim; ++e)
-                columns.push_back(2 * types::global_dof_index(block_column[p]) + e);
-            for (unsigned int a = 0; a < dim; ++a)
-              sparsity.add_entries(2 * types::global_dof_index(offset + i) + a, columns.begin(), columns.end(), true);
-          }
-        sparsity.compress();
-        matrix.reinit(sparsity);
-        have_structure        = true;
-        previous_block_start  = block_start;
-        previous_block_column = block_column;
-      }
-    // (row q of assemble_rows() is the owned particle of global row offset + q)
-    for (unsigned int i = 0; i < n_local; ++i)
-      {
-        columns.clear();
-        for (std::size_t p = block_start[i]; p < block_start[i + 1]; ++p)
-          for (unsigned int e = 0; e < dim; ++e)
-            columns.push_back(2 * types::global_dof_index(block_column[p]) + e);
-        for (unsigned int a = 0; a < dim; ++a)
-          {
-            values.clear();
-            for (std::size_t p = block_start[i]; p < block_start[i + 1]; ++p)
-              for (unsigned int e = 0; e < dim; ++e)
-                values.push_back(block[p][a][e]);
-            matrix.set(2 * types::global_dof_index(offset + i) + a, columns.size(), columns.data(), values.data());
-          }
-      }
-    matrix.compress(VectorOperation::insert);
-    return changed != 0;
+    const int          first   = row_map.MinMyGID();
+    for (unsigned int q = 0; q < n_local; ++q)
+      for (unsigned int a = 0; a < dim; ++a)
+        {
+          const int row = row_map.LID(first + static_cast<int>(2 * q + a));
+          for (int e = ptr[row]; e < ptr[row + 1]; ++e)
+            position_of_column[ind[e]] = e;
+          int  n_used = 0;
+          bool found  = true;
+          for (std::size_t p = block_start[q]; p < block_start[q + 1] && found; ++p)
+            for (unsigned int e = 0; e < dim; ++e)
+              {
+                if (e != a && !block_coupled[p])
+                  continue;
+                const int col = column_of_real[2 * block_source[p] + e];
+                const int pos = col < 0 ? -1 : position_of_column[col];
+                if (pos < 0)
+                  {
+                    found = false;
+                    break;
+                  }
+                val[pos] = block[p][a][e];
+                ++n_used;
+              }
+          for (int e = ptr[row]; e < ptr[row + 1]; ++e)
+            position_of_column[ind[e]] = -1;
+          if (!found || (exact && n_used != ptr[row + 1] - ptr[row]))
+            return false;
+        }
+    return true;
   }
 
 
@@ -344,7 +398,8 @@ namespace veisph
           }
         case ViscousKrylovMethod::gmres:
           {
-            SolverGMRES<Vector> gmres(control, SolverGMRES<Vector>::AdditionalData(32));
+            // right preconditioning: the solver's residual is the true one
+            SolverGMRES<Vector> gmres(control, SolverGMRES<Vector>::AdditionalData(32, true));
             gmres.solve(matrix, solution, rhs, preconditioner);
             break;
           }

@@ -413,8 +413,10 @@ namespace veisph
     else
       {
         pcout << "finished: " << state.step << " steps to t = " << state.time << " in " << wall_time()
-              << " s wall time; pressure matrix structure rebuilt in " << state.n_structure_rebuilds << " steps; "
-              << "state hash " << std::hex << summary.state_hash << std::dec << std::endl;
+              << " s wall time; pressure matrix structure rebuilt in " << state.n_structure_rebuilds << " steps; ";
+        if (viscous_solver) // (counted since the start or resume of this run)
+          pcout << "viscous matrix structure rebuilt in " << n_viscous_rebuilds << " steps; ";
+        pcout << "state hash " << std::hex << summary.state_hash << std::dec << std::endl;
         if (prm.output.verbosity != Verbosity::quiet)
           timer->print_summary();
       }

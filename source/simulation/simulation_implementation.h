@@ -212,8 +212,10 @@ namespace veisph
     /** Per step, for statistics.csv. */
     PressureSolver::Result last_solve;
     ViscousSolver::Result  last_viscous_solve;
-    double                 max_shift = 0;
-    unsigned int           n_mirrors = 0;
+    /** Steps of this run whose viscous matrix structure was rebuilt (not checkpointed). */
+    unsigned int n_viscous_rebuilds = 0;
+    double       max_shift          = 0;
+    unsigned int n_mirrors          = 0;
     /** Kinetic energy and max |u| of the last statistics row. */
     double kinetic_energy = 0, max_speed = 0;
     double row_wall = 0;

@@ -281,6 +281,7 @@ namespace veisph
     std::copy(viscous_rhs.begin(), viscous_rhs.end(), u_star.begin());
     last_viscous_solve = viscous_solver->solve(neighbours, candidates, real.row, weight * dt * momentum_viscosity,
                                                viscous_rhs, u_star, *timer);
+    n_viscous_rebuilds += last_viscous_solve.structure_rebuilt ? 1 : 0;
     for (unsigned int i = 0; i < n_local; ++i)
       u_star[i] -= accelerations[i];
     if (!last_viscous_solve.converged)
