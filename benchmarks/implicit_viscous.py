@@ -14,10 +14,11 @@
 * ``oldroyd_b``: the Oldroyd-B start-up (prm/poiseuille.prm, beta = 0.1, Re = 1,
   Wi = 1, dx = 1/30) to t = 1 at fixed dt, backward Euler, and the explicit
   step: max Linf error and mean L2 error over the outputs against Waters & King.
-* ``elastic``: where the elastic-wave bound dt <= C_el h/c_e sits: the Oldroyd-B
-  start-up with the implicit step at 'Time/Elastic coefficient' C_el = 0.5, 1,
-  2, 4 for beta = 0.1 and 0.01, with 'Physics/EVSS alpha' 0 and 0.1; whether
-  the run reaches t = 1 and its error.
+* ``elastic``: what the elastic-wave bound dt <= C_el h/c_e does: the Oldroyd-B
+  start-up (at f = 0.8, so that the CFL limit stays above the bound) with the
+  implicit step at 'Time/Elastic coefficient' C_el = 0.5, 1, 2, 4, 8 for
+  beta = 0.1 and 0.01, with 'Physics/EVSS alpha' 0 and 0.1; whether the run
+  reaches t = 1 and its errors (outputs at t = 0.5 and 1).
 * ``creeping``: a creeping channel, Re = 0.01 and f = 800 (steady centre-line
   speed 1), from rest to t = 0.02 (steady to 1e-7): the implicit step (set by
   the body-force limit) against the explicit one (set by the viscous limit):
@@ -41,13 +42,14 @@ and the Linf error against the series stays below --error-bound.
 import argparse
 import csv
 import math
+import shutil
 import sys
+import tempfile
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-import analytic  # noqa: E402
 import run_case  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results"
@@ -150,20 +152,33 @@ def elastic(args, rows):
     """The implicit step at multiples of the elastic-wave bound, two beta, with and without EVSS."""
     for beta in (0.1, 0.01):
         for alpha in (0.0, 0.1):
-            for coefficient in (0.5, 1.0, 2.0, 4.0):
+            for coefficient in (0.5, 1.0, 2.0, 4.0, 8.0):
                 label = f"elastic-beta{beta}-alpha{alpha}-c{coefficient}"
+                # f = 0.8: the flow is f-linear, so the relative errors are those of f = 8, but
+                # at a tenth of the speed the CFL limit (coefficient 1) and the particles'
+                # half-cell move stay above the elastic bound; outputs every 0.5 clip no step
                 sets = {"Time/Viscous scheme": "implicit", "Time/End time": 1.0,
-                        "Time/Elastic coefficient": coefficient, "Time/CFL coefficient": 100.0,
+                        "Time/Elastic coefficient": coefficient, "Time/CFL coefficient": 1.0,
                         "Time/Force coefficient": 100.0, "Physics/Viscosity ratio": beta,
-                        "Physics/EVSS alpha": alpha}
+                        "Physics/EVSS alpha": alpha, "Output/Interval": 0.5, "Physics/Body force": "0.8; 0"}
                 row = dict(case="elastic", scheme="implicit", dt=float("nan"), label=label, order=float("nan"),
                            beta=beta, alpha=alpha, elastic_coefficient=coefficient)
                 try:
                     row.update(summarise(run(args, label, OLDROYD_B, sets), 0.5))
                     row["outcome"] = "t = 1"
                 except (RuntimeError, FileNotFoundError, KeyError, ValueError, IndexError) as error:
-                    row["outcome"] = "failed"
-                    print(f"    {label}: {str(error).splitlines()[0][:160]}", file=sys.stderr)
+                    message = str(error)
+                    reasons = (("Non-finite", "non-finite velocity"), ("positive definite", "A not positive"),
+                               ("blow-up", "velocity blow-up"), ("background cells", "moved too far"),
+                               ("did not converge", "solver"), ("trace", "tr A blow-up"))
+                    reason = next((name for key, name in reasons if key in message), "failed")
+                    step = next((line.split("in step ")[1].split(",")[0] for line in message.splitlines()
+                                 if "in step " in line), "")
+                    if not step:
+                        step = next((line.split("at step ")[1].split(",")[0] for line in message.splitlines()
+                                     if "at step " in line), "?")
+                    row["outcome"] = f"failed in step {step}: {reason}"
+                    print(f"    {label}: {message.splitlines()[-1][:200]}", file=sys.stderr)
                 rows.append(row)
 
 
@@ -259,15 +274,19 @@ def chart(rows, path):
     axes[0].set_xlabel("dt")
     axes[0].set_title("Newtonian start-up, Re = 1, dx = 1/30")
     axes[0].legend(fontsize=7)
-    series = [r for r in rows if r["case"] == "oldroyd_b" and r["scheme"] == "implicit"]
+    series = [r for r in rows if r["case"] == "oldroyd_b" and r["scheme"] == "implicit" and not math.isnan(r["dt"])]
     if series:
-        axes[1].loglog([r["dt_max"] for r in series], [r["max_linf"] for r in series], "o-",
-                       label="implicit: max L∞ error")
-        axes[1].loglog([r["dt_max"] for r in series], [r["mean_l2"] for r in series], "s-",
-                       label="implicit: mean L2 error")
+        axes[1].loglog([r["dt"] for r in series], [r["max_linf"] for r in series], "o-",
+                       label="implicit, fixed dt: max L∞ error")
+        axes[1].loglog([r["dt"] for r in series], [r["mean_l2"] for r in series], "s-",
+                       label="implicit, fixed dt: mean L2 error")
         for r in rows:
+            if r["case"] == "oldroyd_b" and r["scheme"] == "implicit" and math.isnan(r["dt"]):
+                axes[1].loglog([r["dt_max"]], [r["mean_l2"]], "k*", ms=10,
+                               label="implicit, limits (dt ≤ %.3g): mean L2" % r["dt_max"])
             if r["case"] == "oldroyd_b" and r["scheme"] == "explicit":
                 axes[1].axhline(r["max_linf"], color="k", ls=":", label="explicit: max L∞")
+                axes[1].axhline(r["mean_l2"], color="k", ls="--", label="explicit: mean L2")
         axes[1].set_xlabel("dt")
         axes[1].set_title("Oldroyd-B start-up, beta = 0.1, Wi = 1, dx = 1/30")
         axes[1].legend(fontsize=7)
@@ -279,7 +298,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--binary", default="build/veisph")
     parser.add_argument("--ranks", type=int, default=1)
-    parser.add_argument("--workdir", default="/tmp/veisph-implicit-viscous")
+    parser.add_argument("--workdir", default="", help="run directories (default: a temporary one with --check, "
+                        "else /tmp/veisph-implicit-viscous)")
     parser.add_argument("--cases", default="newtonian,oldroyd_b,elastic,creeping")
     parser.add_argument("--no-run", action="store_true", help="re-read the run directories")
     parser.add_argument("--dt", default=",".join(f"{dt!r}" for dt in NEWTONIAN_DT),
@@ -296,7 +316,12 @@ def main():
     rows = []
     if args.check:
         low, high = (float(v) for v in args.check.split(","))
+        temporary = not args.workdir
+        if temporary:
+            args.workdir = tempfile.mkdtemp(prefix="veisph-implicit-viscous-")
         newtonian(args, rows)
+        if temporary:
+            shutil.rmtree(args.workdir, ignore_errors=True)
         print(markdown(rows))
         failures = []
         for r in rows:
@@ -311,6 +336,7 @@ def main():
             print("FAILED:", failure)
         print("order check:", "passed" if not failures else "failed")
         return 1 if failures else 0
+    args.workdir = args.workdir or "/tmp/veisph-implicit-viscous"
     for case, function in (("newtonian", newtonian), ("oldroyd_b", oldroyd_b), ("elastic", elastic),
                            ("creeping", creeping)):
         if case in cases:

@@ -6,6 +6,7 @@
 #include <veisph/core/input_error.h>
 #include <veisph/pressure/viscous_solver_parameters.h>
 
+#include <sstream>
 #include <string>
 
 namespace veisph
@@ -54,6 +55,10 @@ namespace veisph
     preconditioner     = preconditioner_names.parse(prm.get("Preconditioner"));
     prm.leave_subsection();
     if (!(tolerance > 0 && tolerance < 1))
-      input_error(source, "Viscous solver", "Tolerance", "is " + std::to_string(tolerance) + "; must lie in (0, 1)");
+      {
+        std::ostringstream what;
+        what << "is " << tolerance << "; must lie in (0, 1)";
+        input_error(source, "Viscous solver", "Tolerance", what.str());
+      }
   }
 } // namespace veisph
