@@ -24,6 +24,8 @@
   the body-force limit) against the explicit one (set by the viscous limit):
   steps, wall time, viscous-solver iterations and the final error against the
   steady profile.
+* ``solvers``: the creeping channel's implicit step with CG, BiCGStab and GMRES,
+  each with Jacobi and ML AMG: iterations and time of the viscous solve.
 
 Writes benchmarks/results/implicit_viscous.csv and implicit_viscous.png and
 prints the Markdown tables of doc/benchmarks.md. Example (from the repository
@@ -72,9 +74,10 @@ def summarise(result, t_probe=0.1):
     statistics, errors = result["statistics"], result["errors"]
     row = {"steps": int(statistics["step"][-1]), "wall_seconds": result["wall_seconds"],
            "dt_min": float(np.min(statistics["dt"])), "dt_max": float(np.max(statistics["dt"]))}
-    row["viscous_iterations"] = float(np.mean(statistics["viscous_iterations"])) \
+    steps = statistics["step"] > 0  # (the row of step 0 has no solve)
+    row["viscous_iterations"] = float(np.mean(statistics["viscous_iterations"][steps])) \
         if "viscous_iterations" in statistics else float("nan")
-    row["ppe_iterations"] = float(np.mean(statistics["ppe_iterations"]))
+    row["ppe_iterations"] = float(np.mean(statistics["ppe_iterations"][steps]))
     times = errors["time"]
     late = times > 1e-12
     row["max_linf"] = float(np.max(errors["velocity_linf_error"][late]))
@@ -193,9 +196,26 @@ def creeping(args, rows):
                          **summarise(result, 0.02)))
 
 
+def solvers(args, rows):
+    """The creeping channel's implicit step with every Krylov method and preconditioner."""
+    base = {"Physics/Reynolds number": 0.01, "Physics/Body force": "800; 0", "Time/End time": 0.02,
+            "Output/Interval": 0.005, "Time/Viscous scheme": "implicit"}
+    for method in ("cg", "bicgstab", "gmres"):
+        for preconditioner in ("jacobi", "amg"):
+            label = f"solvers-{method}-{preconditioner}"
+            result = run(args, label, NEWTONIAN, dict(base, **{"Viscous solver/Method": method,
+                                                               "Viscous solver/Preconditioner": preconditioner}))
+            row = dict(case="solvers", scheme=f"{method} + {preconditioner}", dt=float("nan"), label=label,
+                       order=float("nan"), **summarise(result, 0.02))
+            timing = result["timing"]
+            sections = {name: float(seconds) for name, seconds in zip(timing["section"], timing["wall_seconds"])}
+            row["viscous_seconds"] = sections.get("viscous assembly", 0.0) + sections.get("viscous solve", 0.0)
+            rows.append(row)
+
+
 COLUMNS = ["case", "scheme", "dt", "beta", "alpha", "elastic_coefficient", "outcome", "steps", "dt_min", "dt_max",
            "wall_seconds", "viscous_iterations", "ppe_iterations", "linf_at_probe", "max_linf", "mean_l2",
-           "final_linf", "centre_speed", "probe_time", "order", "label"]
+           "final_linf", "centre_speed", "probe_time", "order", "viscous_seconds", "label"]
 
 
 def write_csv(rows, path):
@@ -249,6 +269,13 @@ def markdown(rows):
         for r in cr:
             lines.append(f"| {r['scheme']} | {g(r['dt_max'])} | {r['steps']} | {g(r['viscous_iterations'])} | "
                          f"{g(r['ppe_iterations'])} | {g(r['wall_seconds'])} | {g(r['final_linf'])} |")
+    so = [r for r in rows if r["case"] == "solvers"]
+    if so:
+        lines += ["", "| method + preconditioner | steps | viscous its/step | viscous assembly + solve, ms/step | "
+                  "L∞ error t = 0.02 |", "|---|---|---|---|---|"]
+        for r in so:
+            lines.append(f"| {r['scheme']} | {r['steps']} | {g(r['viscous_iterations'])} | "
+                         f"{g(1000 * r['viscous_seconds'] / r['steps'])} | {g(r['final_linf'])} |")
     return "\n".join(lines)
 
 
@@ -300,7 +327,7 @@ def main():
     parser.add_argument("--ranks", type=int, default=1)
     parser.add_argument("--workdir", default="", help="run directories (default: a temporary one with --check, "
                         "else /tmp/veisph-implicit-viscous)")
-    parser.add_argument("--cases", default="newtonian,oldroyd_b,elastic,creeping")
+    parser.add_argument("--cases", default="newtonian,oldroyd_b,elastic,creeping,solvers")
     parser.add_argument("--no-run", action="store_true", help="re-read the run directories")
     parser.add_argument("--dt", default=",".join(f"{dt!r}" for dt in NEWTONIAN_DT),
                         help="the Newtonian time steps, comma-separated, each half the one before")
@@ -338,7 +365,7 @@ def main():
         return 1 if failures else 0
     args.workdir = args.workdir or "/tmp/veisph-implicit-viscous"
     for case, function in (("newtonian", newtonian), ("oldroyd_b", oldroyd_b), ("elastic", elastic),
-                           ("creeping", creeping)):
+                           ("creeping", creeping), ("solvers", solvers)):
         if case in cases:
             function(args, rows)
     if not args.no_csv:
