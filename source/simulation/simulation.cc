@@ -231,16 +231,17 @@ namespace veisph
     statistics.add_integer_column("particles", [this]() { return particles->n_global_particles(); });
     statistics.add_integer_column("ppe_iterations", [this]() { return last_solve.iterations; });
     statistics.add_column("ppe_residual", 4, [this]() { return last_solve.residual; });
-    if (viscous_solver)
-      {
-        statistics.add_integer_column("viscous_iterations", [this]() { return last_viscous_solve.iterations; });
-        statistics.add_column("viscous_residual", 4, [this]() { return last_viscous_solve.residual; });
-      }
     statistics.add_column("kinetic_energy", 10, [this]() { return kinetic_energy; });
     statistics.add_column("max_speed", 10, [this]() { return max_speed; });
     statistics.add_column("max_shift", 4, [this]() { return max_shift; });
     statistics.add_integer_column("mirrors", [this]() { return n_mirrors; });
     statistics.add_column("wall_seconds", 6, [this]() { return row_wall; });
+    // (the columns of optional parts follow the wall time, so that the first 11 keep their places)
+    if (viscous_solver)
+      {
+        statistics.add_integer_column("viscous_iterations", [this]() { return last_viscous_solve.iterations; });
+        statistics.add_column("viscous_residual", 4, [this]() { return last_viscous_solve.residual; });
+      }
     if (polymer)
       polymer->declare_statistics(statistics);
     if (surface_forces)

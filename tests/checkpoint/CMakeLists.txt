@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: LGPL-2.1-or-later
 # Checkpoint/restart and clean failure (issue 6), driven by check_checkpoint.sh:
 #   restart      SIGKILL mid-run, resume, bit-identical to an uninterrupted run (Oldroyd-B, Newtonian,
-#                extrapolated initial guess, velocity-Verlet and Euler steps)
+#                extrapolated initial guess, velocity-Verlet and Euler steps, the implicit viscous step)
 #   other_ranks  a checkpoint resumed on a different number of ranks agrees to the solver tolerance
 #   failure      a failing run stops cleanly with a final output and a checkpoint of its last good state
 #                (Oldroyd-B channel; Taylor-Green, whose particles change rank in the failing step)
@@ -17,6 +17,8 @@ FOREACH(_n 1 2)
            ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille_extrapolated_guess.prm)
   ADD_TEST(NAME checkpoint/restart_euler.mpirun=${_n} COMMAND bash ${_driver} restart $<TARGET_FILE:veisph> ${_n}
            ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille_euler.prm)
+  ADD_TEST(NAME checkpoint/restart_implicit_viscous.mpirun=${_n} COMMAND bash ${_driver} restart $<TARGET_FILE:veisph>
+           ${_n} ${CMAKE_CURRENT_SOURCE_DIR}/../poiseuille_oldroyd_b_implicit.prm)
   ADD_TEST(NAME checkpoint/restart_verlet.mpirun=${_n} COMMAND bash ${_driver} restart $<TARGET_FILE:veisph> ${_n}
            ${CMAKE_CURRENT_SOURCE_DIR}/taylor_green_verlet.prm)
   ADD_TEST(NAME checkpoint/other_ranks.mpirun=${_n} COMMAND bash ${_driver} other_ranks $<TARGET_FILE:veisph> ${_n} ${_oldroyd})
@@ -31,6 +33,7 @@ SET_TESTS_PROPERTIES(
   checkpoint/restart_newtonian.mpirun=1 checkpoint/restart_newtonian.mpirun=2
   checkpoint/restart_extrapolated_guess.mpirun=1 checkpoint/restart_extrapolated_guess.mpirun=2
   checkpoint/restart_verlet.mpirun=1 checkpoint/restart_verlet.mpirun=2
+  checkpoint/restart_implicit_viscous.mpirun=1 checkpoint/restart_implicit_viscous.mpirun=2
   checkpoint/restart_euler.mpirun=1 checkpoint/restart_euler.mpirun=2
   checkpoint/other_ranks.mpirun=1 checkpoint/other_ranks.mpirun=2
   checkpoint/failure.mpirun=1 checkpoint/failure.mpirun=2
