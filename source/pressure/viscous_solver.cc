@@ -39,7 +39,7 @@ namespace veisph
     void
     update_partition(const unsigned int n_local, const unsigned int offset, const unsigned int n_global);
 
-    /** Write the rows into the matrix, rebuilding its structure if a row's columns changed. Collective. */
+    /** Write the rows into the matrix, rebuilding its structure if a row lacks a column. Collective. */
     bool
     fill_matrix(const unsigned int offset, const std::vector<unsigned int> &rows);
 
