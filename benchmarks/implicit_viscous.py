@@ -36,7 +36,7 @@ root)::
     /usr/bin/python3 benchmarks/implicit_viscous.py --no-run   # re-analyse
 
 With --check ORDER_LOW,ORDER_HIGH (the test tests/implicit_viscous) only the
-backward-Euler Newtonian runs at --dt are made, at a coarser dx (--nx), and the
+Newtonian runs of --check-scheme (backward Euler by default) at --dt are made, at a coarser dx (--nx), and the
 script exits with 1 unless every observed order lies in [ORDER_LOW, ORDER_HIGH]
 and the Linf error against the series stays below --error-bound.
 """
@@ -116,7 +116,7 @@ def orders(values, ratio=2.0):
 
 def newtonian(args, rows):
     """Backward Euler and Crank-Nicolson at dt = 0.05/2^k, and the explicit step."""
-    schemes = ["implicit"] if args.check else ["implicit", "crank-nicolson"]
+    schemes = [args.check_scheme] if args.check else ["implicit", "crank-nicolson"]
     for scheme in schemes:
         series = []
         for dt in args.dt:
@@ -334,6 +334,8 @@ def main():
     parser.add_argument("--end-time", type=float, default=0.5, help="end of the Newtonian runs")
     parser.add_argument("--nx", type=int, default=0, help="particles across the channel (0: the case's)")
     parser.add_argument("--check", default="", help="ORDER_LOW,ORDER_HIGH: the test's order check")
+    parser.add_argument("--check-scheme", default="implicit", choices=["implicit", "crank-nicolson"],
+                        help="with --check: the viscous scheme of the runs")
     parser.add_argument("--error-bound", type=float, default=float("inf"),
                         help="with --check: bound of the Linf error at t = 0.1 of every run")
     parser.add_argument("--no-csv", action="store_true", help="write no CSV and no chart")
