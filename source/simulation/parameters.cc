@@ -19,6 +19,7 @@ namespace veisph
     InitialConditions::declare(prm);
     GeometryParameters::declare(prm);
     PressureSolverParameters::declare(prm);
+    ViscousSolverParameters::declare(prm);
     ShiftingParameters::declare(prm);
     OutputParameters::declare(prm);
     ParallelParameters::declare(prm);
@@ -41,6 +42,7 @@ namespace veisph
     initial_conditions.parse(prm, source);
     geometry.parse(prm, source);
     pressure_solver.parse(prm, source, discretisation, geometry);
+    viscous_solver.parse(prm, source);
     shifting.parse(prm, source);
     output.parse(prm, source);
     parallel.parse(prm);

@@ -94,8 +94,10 @@ namespace veisph
     if (prm.temperature.enable)
       temperature = std::make_unique<Temperature>(communicator, prm.temperature, prm.physics, *geometry,
                                                   prm.physics.ale_correction && shifting->enabled(), dx);
-    // the temperature's Laplacian uses the viscous term's stored weights
-    store_laplacian = same_laplacian || temperature;
+    // the temperature's Laplacian and the implicit viscous step use the viscous term's stored weights
+    if (prm.time.viscous_scheme != ViscousScheme::explicit_euler)
+      viscous_solver = std::make_unique<ViscousSolver>(communicator, prm.viscous_solver);
+    store_laplacian = same_laplacian || temperature || viscous_solver;
     time_step       = std::make_unique<TimeStepControl>(communicator, prm.time, h, viscosity,
                                                   polymer ? polymer->elastic_wave_speed() : 0.0,
                                                   prm.rheology.conformation_diffusivity,
@@ -306,6 +308,12 @@ namespace veisph
     statistics.add_column("max_shift", 4, [this]() { return max_shift; });
     statistics.add_integer_column("mirrors", [this]() { return n_mirrors; });
     statistics.add_column("wall_seconds", 6, [this]() { return row_wall; });
+    // (the columns of optional parts follow the wall time, so that the first 11 keep their places)
+    if (viscous_solver)
+      {
+        statistics.add_integer_column("viscous_iterations", [this]() { return last_viscous_solve.iterations; });
+        statistics.add_column("viscous_residual", 4, [this]() { return last_viscous_solve.residual; });
+      }
     if (polymer)
       polymer->declare_statistics(statistics);
     if (surface_forces)
@@ -349,6 +357,11 @@ namespace veisph
       pcout << "  Warning: a free surface with the Morris pressure Laplacian ('Discretisation/Pressure Laplacian'): "
                "it is not exact for linear fields under the surface, where the kernel support is cut off, and the "
                "hydrostatic column blows up with it (doc/cases.md); use 'consistent'\n";
+    if (viscous_solver)
+      pcout << "  viscous step: " << viscous_scheme_names.name(prm.time.viscous_scheme) << ", "
+            << viscous_krylov_method_names.name(prm.viscous_solver.method) << " + "
+            << preconditioner_names.name(prm.viscous_solver.preconditioner) << ", tolerance "
+            << prm.viscous_solver.tolerance << "\n";
     pcout << "  time step: "
           << time_step->describe_limits(real, layout.n_properties, velocity_offset, *body_force, state.time) << "\n"
           << "  output in " << prm.output.directory << std::endl;
@@ -485,8 +498,10 @@ namespace veisph
     else
       {
         pcout << "finished: " << state.step << " steps to t = " << state.time << " in " << wall_time()
-              << " s wall time; pressure matrix structure rebuilt in " << state.n_structure_rebuilds << " steps; "
-              << "state hash " << std::hex << summary.state_hash << std::dec << std::endl;
+              << " s wall time; pressure matrix structure rebuilt in " << state.n_structure_rebuilds << " steps; ";
+        if (viscous_solver) // (counted since the start or resume of this run)
+          pcout << "viscous matrix structure rebuilt in " << n_viscous_rebuilds << " steps; ";
+        pcout << "state hash " << std::hex << summary.state_hash << std::dec << std::endl;
         if (prm.output.verbosity != Verbosity::quiet)
           timer->print_summary();
       }

@@ -10,6 +10,7 @@
 #include <veisph/io/output_parameters.h>
 #include <veisph/particles/parallel_parameters.h>
 #include <veisph/pressure/pressure_solver_parameters.h>
+#include <veisph/pressure/viscous_solver_parameters.h>
 #include <veisph/rheology/rheology_parameters.h>
 #include <veisph/simulation/flow_rate_control.h>
 #include <veisph/simulation/free_surface_parameters.h>
@@ -50,12 +51,14 @@ namespace veisph
     InitialConditions        initial_conditions;
     GeometryParameters       geometry;
     PressureSolverParameters pressure_solver;
-    ShiftingParameters       shifting;
-    OutputParameters         output;
-    ParallelParameters       parallel;
-    CheckpointParameters     checkpoint;
-    TemperatureParameters    temperature;
-    FreeSurfaceParameters    free_surface;
+    /** The linear solver of the implicit viscous step ('Time/Viscous scheme'). */
+    ViscousSolverParameters viscous_solver;
+    ShiftingParameters      shifting;
+    OutputParameters        output;
+    ParallelParameters      parallel;
+    CheckpointParameters    checkpoint;
+    TemperatureParameters   temperature;
+    FreeSurfaceParameters   free_surface;
 
     /** Name of the input (file name or "<default case>") for messages. */
     std::string source = "<input>";
