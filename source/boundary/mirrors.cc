@@ -21,6 +21,8 @@ namespace veisph
       const Matrix2      minus_id = -identity_matrix();
       const Matrix2      id       = identity_matrix();
       constexpr double   tiny     = 1e-12;
+      // (the distances of a point on the bisector of a concave corner agree to round-off only)
+      const double tie = 1e-9 * support;
 
       // walls
       for (unsigned int k = 0; k < n_patch; ++k)
@@ -31,6 +33,12 @@ namespace veisph
           const Vector2 t   = patch.tangent();
           const Vector2 n   = patch.normal();
           const double  len = patch.length();
+          // the wall neighbours that meet this patch at a concave corner (interior angle > 180 degrees)
+          const Patch &prev          = patches[(k + n_patch - 1) % n_patch];
+          const Patch &next          = patches[(k + 1) % n_patch];
+          const bool   concave_start = prev.type == PatchType::wall && cross(prev.tangent(), t) < -tiny;
+          const bool   concave_end   = next.type == PatchType::wall && cross(t, next.tangent()) < -tiny;
+          const auto   depth_below   = [](const Patch &p, const Point2 &y) { return -((y - p.a) * p.normal()); };
           for (unsigned int c = 0; c < n_real; ++c)
             {
               const Point2 x = candidates.position[c];
@@ -40,7 +48,21 @@ namespace veisph
                 continue;
               const Point2 xm = x - 2 * d * n;
               if (geometry.inside_polygon(xm))
-                continue; // concave corner: the reflection lies in the fluid
+                continue; // the reflection lies in the fluid
+              // the solid wedge of a concave corner is mirrored by both walls: each keeps the part of it
+              // nearer to itself (ties to the patch that ends at the corner), so that it is covered once
+              if (concave_end)
+                {
+                  const double d_next = depth_below(next, xm);
+                  if (d_next > tiny && d_next < d - tie)
+                    continue;
+                }
+              if (concave_start)
+                {
+                  const double d_prev = depth_below(prev, xm);
+                  if (d_prev > tiny && d_prev <= d + tie)
+                    continue;
+                }
               const Point2 foot = x - d * n;
               const double Uw   = patch.tangential_velocity(foot, time);
               candidates.add_derived(c, xm, CandidateKind::wall_mirror, minus_id, 2 * Uw * t, force(foot) * (xm - x), n,

@@ -19,7 +19,12 @@ namespace veisph
    * Rules, for a real particle at distance 0 < d <= support from a boundary:
    * - wall patch (foot point between the patch ends): mirror at x - 2 d n,
    *   u_m = 2 U_w t - u, p_m = p + f.(x_m - x) (so dp/dn = f.n);
-   *   a mirror that falls inside the fluid polygon (concave corner) is dropped;
+   *   a mirror that falls inside the fluid polygon is dropped;
+   * - concave wall-wall corner (interior angle > 180 degrees, e.g. the edge of
+   *   a step): the solid wedge behind it is reached by the mirrors of both
+   *   walls; each wall keeps the mirrors nearer to itself than to the other
+   *   wall's line (a tie goes to the patch that ends at the corner), so that
+   *   every point of the wedge is covered once;
    * - convex wall-wall corner (node within support): mirror at 2 b - x,
    *   u_m = +u (a double reflection; moving walls meet at a singular corner, so
    *   the two possible offsets are averaged to zero), p_m = p + f.(x_m - x);
