@@ -78,7 +78,7 @@ echo "  ${command[*]}"
 echo "expecting a non-zero exit code and the output to contain:"
 echo "  <$expected>${name:+ and <$name>}"
 
-# The run gets a session of its own, so that after it ends (or times out) any
+# The run gets a process group of its own (setsid), so that after it ends (or times out) any
 # rank left behind can be killed without touching other processes.
 (cd "$workdir" && exec setsid -w "${command[@]}") > "$workdir/.log" 2>&1 < /dev/null &
 pid=$!

@@ -45,7 +45,7 @@ command=(timeout -k 10 "${VEISPH_TEST_TIMEOUT:-900}" mpirun -np "$nranks" "$bina
 echo "running in $work:"
 printf '  %q' "${command[@]}"
 echo
-# a session of its own, so that any rank left behind can be killed afterwards
+# a process group of its own (setsid), so that any rank left behind can be killed afterwards
 setsid -w "${command[@]}" > run.log 2>&1 < /dev/null &
 pid=$!
 wait $pid
