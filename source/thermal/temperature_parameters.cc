@@ -14,6 +14,33 @@ namespace veisph
   using dealii::ParameterHandler;
   namespace Patterns = dealii::Patterns;
 
+  namespace
+  {
+    /**
+     * The thermal conditions of the surfaces of one entry ('Patch temperatures' or 'Circle
+     * temperatures'), one per surface: an expression checked to parse, or empty for 'adiabatic' and for
+     * the surfaces that @p has_condition rejects (periodic patches).
+     */
+    template <typename HasCondition>
+    std::vector<std::string>
+    checked_conditions(const std::vector<std::string> &entries, const std::string &entry, const std::string &surface,
+                       const std::string &source, const HasCondition &has_condition)
+    {
+      std::vector<std::string> conditions(entries.size());
+      for (unsigned int k = 0; k < entries.size(); ++k)
+        {
+          if (!has_condition(k) || entries[k] == "adiabatic")
+            continue;
+          check_expression(entries[k], 1, source, "Temperature", entry,
+                           " of " + surface + " " + std::to_string(k + 1) + " (or the word adiabatic)");
+          conditions[k] = entries[k];
+        }
+      return conditions;
+    }
+  } // namespace
+
+
+
   void
   TemperatureParameters::declare(ParameterHandler &prm)
   {
@@ -63,15 +90,9 @@ namespace veisph
                   "has " + std::to_string(entries.size()) + " entries for " + std::to_string(n_patches) +
                     " patches of 'Geometry/Patch types'; give one per patch, separated by ';' (an expression "
                     "of x, y, t, or adiabatic)");
-    patch_temperatures.resize(n_patches);
-    for (unsigned int k = 0; k < n_patches; ++k)
-      {
-        if (geometry.patch_types[k] != PatchType::wall || entries[k] == "adiabatic")
-          continue;
-        check_expression(entries[k], 1, source, "Temperature", "Patch temperatures",
-                         " of patch " + std::to_string(k + 1) + " (or the word adiabatic)");
-        patch_temperatures[k] = entries[k];
-      }
+    patch_temperatures =
+      checked_conditions(no_patches_by_default ? std::vector<std::string>() : entries, "Patch temperatures", "patch",
+                         source, [&](const unsigned int k) { return geometry.patch_types[k] == PatchType::wall; });
     if (circle_text.empty())
       return;
     const std::vector<std::string> circle_entries = dealii::Utilities::split_string_list(circle_text, ';');
@@ -81,14 +102,7 @@ namespace veisph
                   "has " + std::to_string(circle_entries.size()) + " entries for " + std::to_string(n_circles) +
                     " circles of 'Geometry/Circles'; give one per circle, separated by ';' (an expression of x, y, "
                     "t, or adiabatic), or leave it empty");
-    circle_temperatures.resize(n_circles);
-    for (unsigned int k = 0; k < n_circles; ++k)
-      {
-        if (circle_entries[k] == "adiabatic")
-          continue;
-        check_expression(circle_entries[k], 1, source, "Temperature", "Circle temperatures",
-                         " of circle " + std::to_string(k + 1) + " (or the word adiabatic)");
-        circle_temperatures[k] = circle_entries[k];
-      }
+    circle_temperatures = checked_conditions(circle_entries, "Circle temperatures", "circle", source,
+                                             [](const unsigned int) { return true; });
   }
 } // namespace veisph
