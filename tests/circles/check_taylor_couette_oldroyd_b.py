@@ -20,9 +20,9 @@
 #   max |A_rr - 1|                 1.0e-2      1.8e-2
 #   inner torque                   +3.69%      +3.57%
 #   outer torque                   +1.58%      +1.11%
-# This does not converge yet: at dx = 1/30 u_theta is 1e-3 to 1.9e-3 above the Newtonian profile
-# across the whole gap and A_rtheta 3.8% too large in the first layer at the inner circle. The
-# test guards the values at dx = 1/20 (bounds about 15% above them); doc/benchmarks.md says more.
+# This does not converge yet: at dx = 1/30 u_theta is 2e-4 to 1.9e-3 above the Newtonian profile
+# across the whole gap and A_rtheta 3.7% too large in the ring next to the inner circle (the rings
+# printed below). The test guards the values at dx = 1/20 (bounds about 15% above them); doc/benchmarks.md says more.
 import csv, math, os, shutil, subprocess, sys, tempfile
 import numpy as np
 
@@ -79,6 +79,11 @@ e_rr = np.abs(a_rr[inside] - 1).max()
 n1 = last["fields"]["first_normal_stress_difference"]
 print("  t = %g, %d particles (%d inside): relative L2 of u_theta %.2e, A_rtheta %.2e, A_thetatheta - 1 %.2e; "
       "max |A_rr - 1| %.2e" % (last["time"], len(r), inside.sum(), e_u, e_rt, e_tt, e_rr))
+# the errors across the gap, in ten rings of equal width (all particles)
+for lo in np.linspace(0.5, 0.95, 10):
+    m = (r >= lo) & (r < lo + 0.05)
+    print("  r in [%.2f, %.2f): mean u_theta error %+.2e, mean A_rtheta error %+.2f%%"
+          % (lo, lo + 0.05, (u_t[m] - exact_u[m]).mean(), 100 * ((a_rt[m] - exact_rt[m]) / exact_rt[m]).mean()))
 stats = list(csv.DictReader(open(os.path.join(out, "statistics.csv"))))[-1]
 torque = 4 * math.pi * B
 inner, outer = float(stats["circle1_torque"]), float(stats["circle2_torque"])
