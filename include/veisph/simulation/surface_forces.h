@@ -10,14 +10,13 @@
 #include <veisph/core/real_particles.h>
 #include <veisph/io/statistics_table.h>
 #include <veisph/sph/kernel.h>
+#include <veisph/sph/surface_samples.h>
 
-#include <utility>
 #include <vector>
 
 namespace veisph
 {
   class PolymerStress;
-  class QuadraticFit;
 
   /**
    * The force and torque the fluid exerts on every circle, per unit depth:
@@ -27,11 +26,11 @@ namespace veisph
    * momentum equation (eta_s = beta/Re, or 1/Re for a Newtonian fluid;
    * tau_p as PolymerStress::stress()).
    *
-   * The surface is sampled at points half a particle spacing apart; at each
-   * the pressure, the velocity gradient and tau_p come from a quadratic
-   * moving least-squares fit (QuadraticFit) over the fluid particles within
-   * the kernel support, which all lie on the fluid side. The integral is
-   * the midpoint rule over the samples.
+   * The surface is sampled at points half a particle spacing apart
+   * (SurfaceSamples); at each the pressure, the velocity gradient and tau_p
+   * come from a quadratic moving least-squares fit (QuadraticFit) over the
+   * fluid particles within the kernel support, which all lie on the fluid
+   * side. The integral is the midpoint rule over the samples.
    *
    * The velocity gradient is that of the fit which takes the wall's
    * velocity at the sample as its value there (QuadraticFit::anchored_gradient).
@@ -60,7 +59,7 @@ namespace veisph
     bool
     enabled() const
     {
-      return !surfaces.empty();
+      return !samples.surfaces().empty();
     }
 
     /** Add the columns of every circle. */
@@ -75,36 +74,9 @@ namespace veisph
     /** The parts: pressure, solvent, polymer. */
     static constexpr unsigned int n_parts = 3;
 
-    /** A circle or a wall patch, sampled at n points ds apart. */
-    struct Surface
-    {
-      bool         circle;
-      unsigned int index;
-      unsigned int n;
-      double       ds;
-    };
-
-    /** A sample point: position, normal into the fluid, the wall's velocity there. */
-    struct Sample
-    {
-      Point2  x;
-      Vector2 normal;
-      Vector2 wall_velocity;
-    };
-
-    /** Sample @p m of surface @p s at time @p t. */
-    Sample
-    sample(const Surface &s, const unsigned int m, const double t) const;
-
-    /** The samples of @p s that may lie within the support of a particle at @p x: [lo, hi], wrapped mod n for circles.
-     */
-    std::pair<int, int>
-    sample_range(const Surface &s, const Point2 &x) const;
-
-    /** Solve the fits of the summed @p sums and integrate the tractions into result. */
+    /** Solve the fits of the summed @p sums at time @p t and integrate the tractions into result. */
     void
-    integrate(const QuadraticFit &fit, const std::vector<double> &sums, const std::vector<unsigned int> &first,
-              const std::vector<Sample> &samples);
+    integrate(const QuadraticFit &fit, const std::vector<double> &sums, const double t);
 
     /** Index in result of surface k, component (0 x, 1 y, 2 torque or shear) and part (n_parts: the sum). */
     static unsigned int
@@ -121,8 +93,8 @@ namespace veisph
     double               solvent_viscosity;
     const PolymerStress *polymer;
     /** The circles, then (with wall forces) the wall patches. */
-    std::vector<Surface> surfaces;
-    std::vector<double>  result;
+    SurfaceSamples      samples;
+    std::vector<double> result;
   };
 } // namespace veisph
 
