@@ -24,8 +24,9 @@ each of those output times (HDF5 output, scripts/veisph_output.py) and prints
   the series' d theta/dy (y = 1) (heat_flux_3 of statistics.csv, of the step's start),
 
 as a Markdown table, and writes benchmarks/results/temperature_conduction.csv.
-With --error-bound (and --speed-bound) it exits with 1 if a run's largest
-error (max |u|) exceeds it: the test tests/temperature uses that.
+With --error-bound (and --speed-bound, --flux-bound) it exits with 1 if a run's
+largest error (max |u|, the relative error of the top wall's heat flux) exceeds
+it: the test tests/temperature uses that.
 
 Examples (from the repository root)::
 
@@ -144,6 +145,8 @@ def main():
     parser.add_argument("--workdir", default=None, help="where the runs write (default: a temporary directory)")
     parser.add_argument("--error-bound", type=float, default=None, help="fail if a largest error exceeds it")
     parser.add_argument("--speed-bound", type=float, default=None, help="fail if max |u| exceeds it")
+    parser.add_argument("--flux-bound", type=float, default=None,
+                        help="fail if the top wall's heat flux differs from the series' by more than this fraction")
     parser.add_argument("--set", action="append", default=[], metavar="ENTRY=VALUE",
                         help="an option for every run, e.g. --set Discretisation/Laplacian=morris (repeatable)")
     parser.add_argument("--no-csv", action="store_true", help="do not write benchmarks/results/")
@@ -197,7 +200,12 @@ def main():
             print(f"FAILED: N = {row['n']}: max |u| from t = {args.speed_after:g} on {row['max_speed_after']:.3e} "
                   f"> bound {args.speed_bound:g}")
             status = 1
-    if status == 0 and (args.error_bound is not None or args.speed_bound is not None):
+        flux_error = row["heat_flux_top"] / q_exact - 1
+        if args.flux_bound is not None and abs(flux_error) > args.flux_bound:
+            print(f"FAILED: N = {row['n']}: top heat flux {row['heat_flux_top']:.5f} is {100 * flux_error:+.2f}% "
+                  f"from the series' {q_exact:.5f} (bound {100 * args.flux_bound:g}%)")
+            status = 1
+    if status == 0 and any(b is not None for b in (args.error_bound, args.speed_bound, args.flux_bound)):
         print("conduction check passed")
     return status
 

@@ -92,7 +92,7 @@ namespace veisph
     if (prm.free_surface.enable)
       free_surface = std::make_unique<FreeSurface>(communicator, prm.free_surface, kernel, volume);
     if (prm.temperature.enable)
-      temperature = std::make_unique<Temperature>(communicator, prm.temperature, prm.physics, *geometry,
+      temperature = std::make_unique<Temperature>(communicator, prm.temperature, prm.physics, *geometry, kernel, volume,
                                                   prm.physics.ale_correction && shifting->enabled(), dx);
     // the temperature's Laplacian and the implicit viscous step use the viscous term's stored weights
     if (prm.time.viscous_scheme != ViscousScheme::explicit_euler)

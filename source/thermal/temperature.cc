@@ -8,6 +8,7 @@
 #include <veisph/core/physics_parameters.h>
 #include <veisph/core/run_failure.h>
 #include <veisph/sph/operators.h>
+#include <veisph/sph/quadratic_fit.h>
 #include <veisph/thermal/temperature.h>
 
 #include <algorithm>
@@ -37,13 +38,16 @@ namespace veisph
 
 
   Temperature::Temperature(const MPI_Comm comm, const TemperatureParameters &parameters,
-                           const PhysicsParameters &physics, const Geometry &geometry, const bool ale, const double dx)
+                           const PhysicsParameters &physics, const Geometry &geometry, const Kernel &kernel,
+                           const double volume, const bool ale, const double dx)
     : communicator(comm)
     , geometry(geometry)
+    , kernel(kernel)
     , kappa(1.0 / std::sqrt(physics.rayleigh_number * physics.prandtl_number))
+    , volume(volume)
     , ale(ale)
-    , dx(dx)
     , initial(make_function(parameters.initial_temperature, 1))
+    , samples(geometry, kernel, dx)
   {
     const unsigned int n_patches = geometry.get_patches().size();
     const unsigned int n_circles = geometry.get_circles().size();
@@ -54,8 +58,16 @@ namespace veisph
     for (unsigned int k = 0; k < parameters.circle_temperatures.size(); ++k)
       if (!parameters.circle_temperatures[k].empty())
         patch_temperature[n_patches + k] = make_function(parameters.circle_temperatures[k], 1);
-    flux_sum.assign(n_patches + n_circles, 0.0);
-    flux_count.assign(n_patches + n_circles, 0.0);
+    for (unsigned int k = 0; k < n_patches + n_circles; ++k)
+      if (patch_temperature[k])
+        {
+          if (k < n_patches)
+            samples.add_patch(k);
+          else
+            samples.add_circle(k - n_patches);
+          flux_surface.push_back(k);
+        }
+    flux.assign(n_patches + n_circles, 0.0);
   }
 
 
@@ -98,9 +110,7 @@ namespace veisph
   double
   Temperature::heat_flux(const unsigned int k) const
   {
-    const double sum   = Utilities::MPI::sum(flux_sum[k], communicator);
-    const double count = Utilities::MPI::sum(flux_count[k], communicator);
-    return count > 0 ? -sum / count : 0.0;
+    return flux[k];
   }
 
 
@@ -210,51 +220,27 @@ namespace veisph
   void
   Temperature::measure_heat_flux(const double time, const RealParticles &real)
   {
-    const auto        &patches   = geometry.get_patches();
-    const unsigned int n_patches = patches.size();
-    std::fill(flux_sum.begin(), flux_sum.end(), 0.0);
-    std::fill(flux_count.begin(), flux_count.end(), 0.0);
-    // theta = theta_w + g d + c d^2 with n . grad theta = g + 2 c d at the particle
-    const auto add = [&](const unsigned int k, const unsigned int i, const Point2 &foot, const double d,
-                         const Vector2 &n) {
-      flux_sum[k] += 2 * (theta_start[i] - wall_temperature(k, foot, time)) / d - n * grad_theta[i];
-      flux_count[k] += 1;
-    };
-    for (unsigned int k = 0; k < n_patches; ++k)
+    std::fill(flux.begin(), flux.end(), 0.0);
+    if (flux_surface.empty())
+      return;
+    const QuadraticFit        fit(1, kernel.smoothing_length());
+    const std::vector<double> sums =
+      samples.fit_sums(communicator, fit, real.position, real.n_local, volume,
+                       [this](const unsigned int i, double *q) { q[0] = theta_start[i]; });
+    for (unsigned int s = 0; s < flux_surface.size(); ++s)
       {
-        if (!patch_temperature[k])
-          continue;
-        const Patch  &patch = patches[k];
-        const Vector2 n     = patch.normal();
-        const Vector2 t     = patch.tangent();
-        const double  len   = patch.length();
-        for (unsigned int i = 0; i < real.n_local; ++i)
+        const unsigned int k       = flux_surface[s];
+        const auto        &surface = samples.surfaces()[s];
+        for (unsigned int m = 0; m < surface.n; ++m)
           {
-            const Point2 &x = real.position[i];
-            const double  d = (x - patch.a) * n;
-            const double  s = (x - patch.a) * t;
-            if (d <= 0 || d > dx || s < 0 || s > len)
-              continue;
-            add(k, i, x - d * n, d, n);
+            // n . grad theta of the fit that takes the wall temperature at the sample
+            const SurfaceSamples::Sample at = samples.sample(s, m, time);
+            Vector2                      gradient;
+            if (fit.anchored_gradient(&sums[std::size_t(samples.first(s) + m) * fit.stride()], 0,
+                                      wall_temperature(k, at.x, time), gradient))
+              flux[k] -= (at.normal * gradient) * surface.ds;
           }
-      }
-    const auto &circles = geometry.get_circles();
-    for (unsigned int k = 0; k < circles.size(); ++k)
-      {
-        if (!patch_temperature[n_patches + k])
-          continue;
-        const double R = std::abs(circles[k].radius);
-        for (unsigned int i = 0; i < real.n_local; ++i)
-          {
-            const Vector2 rel = real.position[i] - circles[k].centre;
-            const double  r   = rel.norm();
-            // the distance from the circle and the normal into the fluid
-            const double d = circles[k].radius > 0 ? r - R : R - r;
-            if (d <= 0 || d > dx)
-              continue;
-            const Vector2 radial = rel / r;
-            add(n_patches + k, i, circles[k].centre + R * radial, d, circles[k].radius > 0 ? radial : -radial);
-          }
+        flux[k] /= surface.n * surface.ds;
       }
   }
 } // namespace veisph

@@ -45,7 +45,7 @@ speed = float(rows[-1]["max_speed"])
 print("  t = %g, %d particles: temperature relative L2 %.3e; heat flux inner %.5f (%+.3f%%), outer %.5f (%+.3f%%); "
       "max |u| %.1e" % (last["time"], len(r), l2, q_in, 100 * e_in, q_out, 100 * e_out, speed))
 check("temperature within %g of the conduction profile (relative L2)" % bound, l2 <= bound)
-check("heat fluxes within 1% of the conduction values", abs(e_in) <= 0.01 and abs(e_out) <= 0.01)
+check("heat fluxes within 0.2% of the conduction values", abs(e_in) <= 2e-3 and abs(e_out) <= 2e-3)
 check("the buoyant flow stays negligible (max |u| <= 1e-3)", speed <= 1e-3)
 if failures:
     print("FAILED: " + "; ".join(failures))

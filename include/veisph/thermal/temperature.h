@@ -13,7 +13,9 @@
 #include <veisph/core/types.h>
 #include <veisph/io/statistics_table.h>
 #include <veisph/particles/property_layout.h>
+#include <veisph/sph/kernel.h>
 #include <veisph/sph/neighbour_list.h>
+#include <veisph/sph/surface_samples.h>
 #include <veisph/thermal/temperature_parameters.h>
 
 #include <memory>
@@ -54,10 +56,12 @@ namespace veisph
      * @param geometry the scene's boundary (kept by reference)
      * @param ale whether the ALE term of the shifting is added ('Physics/ALE
      *   velocity correction' with shifting)
-     * @param dx the particle spacing (the depth of the layer the heat flux is measured in)
+     * @param kernel the kernel of the heat flux's fits (kept by reference)
+     * @param volume the particle volume
+     * @param dx the particle spacing (the heat flux's samples are dx/2 apart)
      */
     Temperature(const MPI_Comm comm, const TemperatureParameters &parameters, const PhysicsParameters &physics,
-                const Geometry &geometry, const bool ale, const double dx);
+                const Geometry &geometry, const Kernel &kernel, const double volume, const bool ale, const double dx);
 
     /** Declare the field "temperature" (one component, 'Initial temperature'). */
     void
@@ -121,11 +125,12 @@ namespace veisph
      * The heat flux into the fluid through fixed-temperature patch @p k
      * (circle k - n_patches for k >= n_patches), per unit length, q_k = -(1/|patch|) integral of n . grad theta
      * (n the unit normal into the fluid; divide by sqrt(Ra Pr) for the
-     * dimensional-form flux kappa n . grad theta), from the last update():
-     * the mean over the owned particles within dx of the patch of the
-     * one-sided second-order estimate of n . grad theta at their foot
-     * point, 2 (theta - theta_w)/d - n . <grad theta> (d the distance to the
-     * wall). For a layer of depth H between walls Delta theta apart,
+     * dimensional-form flux kappa n . grad theta), from the temperature at
+     * the start of the last update(): the midpoint rule over samples dx/2
+     * apart (SurfaceSamples), n . grad theta at each from the quadratic
+     * least-squares fit over the fluid particles within the kernel support
+     * that takes the wall temperature at the sample
+     * (QuadraticFit::anchored_gradient). For a layer of depth H between walls Delta theta apart,
      * q H / Delta theta is the Nusselt number (+1 at the hot and -1 at the cold
      * wall for pure conduction). Collective.
      */
@@ -141,15 +146,16 @@ namespace veisph
     double
     wall_temperature(const unsigned int k, const Point2 &x, const double time) const;
 
-    /** The per-patch sums of the heat flux estimate over the owned particles near fixed-temperature patches. */
+    /** The heat flux of every fixed-temperature patch and circle (collective). */
     void
     measure_heat_flux(const double time, const RealParticles &real);
 
     MPI_Comm        communicator;
     const Geometry &geometry;
+    const Kernel   &kernel;
     double          kappa;
+    double          volume;
     bool            ale;
-    double          dx;
     /**
      * The initial temperature, and the temperature of each fixed patch,
      * then of each fixed circle (index n_patches + k; nullptr: adiabatic or periodic).
@@ -160,8 +166,11 @@ namespace veisph
     const PropertyLayout *layout             = nullptr;
     unsigned int          temperature_offset = 0;
 
-    /** Per patch, then per circle: the sum of the flux estimates and their number on this rank. */
-    std::vector<double> flux_sum, flux_count;
+    /** The samples of the fixed-temperature patches and circles, and the index in patch_temperature of each. */
+    SurfaceSamples            samples;
+    std::vector<unsigned int> flux_surface;
+    /** Per patch, then per circle: the heat flux (0 if not fixed). */
+    std::vector<double> flux;
 
     std::vector<double>  theta_start, theta_cand, lap_theta;
     std::vector<Vector2> grad_theta;
