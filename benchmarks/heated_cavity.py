@@ -58,15 +58,17 @@ def measure(binary, rayleigh, across, end_time, window, workdir, ranks=1):
         # a run that fails (blows up) is a row of its own, without a Nusselt number
         print(f"Ra = {rayleigh:g}, N = {across} failed: {str(error).splitlines()[0]}", flush=True)
         failed = run_case.load(outdir)["statistics"]
+        last = failed is not None and len(failed.get("step", [])) > 0
         return {"rayleigh": rayleigh, "particles_across": across,
-                "particles": int(failed["particles"][-1]), "steps": int(failed["step"][-1]),
+                "particles": int(failed["particles"][-1]) if last else 0,
+                "steps": int(failed["step"][-1]) if last else 0,
                 "wall_seconds": float("nan"), "nu_hot": float("nan"), "nu_cold": float("nan"),
                 "nu_mean": float("nan"), "benchmark": BENCHMARK.get(rayleigh, float("nan")),
                 "error": float("nan"), "drift": float("nan")}
     stats = result["statistics"]
     time = stats["time"]
     start = end_time - window
-    inside = time >= start
+    inside = (time >= start) & (time > 0)
     middle = time >= start + 0.5 * window
     hot, cold = stats["heat_flux_4"], -stats["heat_flux_2"]
     mean = 0.5 * (hot + cold)
@@ -110,7 +112,7 @@ def chart(rows, path):
         axis.grid(True, which="both", alpha=0.3)
         axis.legend()
     left.set_xlabel("particle spacing dx")
-    right.set_xlabel("wall time of the run (s, one core)")
+    right.set_xlabel("wall time of the run (s)")
     figure.suptitle("Heated cavity, Pr = 0.71: mean wall Nusselt number against de Vahl Davis (1983)")
     figure.tight_layout()
     figure.savefig(path, dpi=110)
@@ -134,6 +136,7 @@ def main():
     args = parser.parse_args()
     path = Path(args.csv)
     rows = [] if args.no_csv else read_rows(path)
+    measured = []
     if not args.no_run:
         with tempfile.TemporaryDirectory(prefix="veisph-cavity-") as workdir:
             for rayleigh in (float(r) for r in args.rayleigh.split(",")):
@@ -142,6 +145,7 @@ def main():
                                   args.ranks)
                     rows = [r for r in rows if (r["rayleigh"], r["particles_across"]) != (rayleigh, across)]
                     rows.append(row)
+                    measured.append(row)
                     print(f"Ra = {rayleigh:g}, N = {across}: Nu {row['nu_mean']:.4f} "
                           f"({100 * row['error']:+.2f}%), {row['wall_seconds']} s", flush=True)
         rows.sort(key=lambda r: (r["rayleigh"], r["particles_across"]))
@@ -163,8 +167,11 @@ def main():
         chart(rows, path.with_suffix(".png"))
     if args.error_bound is None:
         return 0
+    if args.no_run or not measured:
+        print("FAILED: --error-bound checks the runs of this call, and there were none")
+        return 1
     status = 0
-    for r in rows:
+    for r in measured:
         for wall in ("nu_hot", "nu_cold"):
             error = r[wall] / r["benchmark"] - 1
             if not abs(error) <= args.error_bound:  # also a failed run (nan)

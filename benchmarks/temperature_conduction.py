@@ -201,7 +201,7 @@ def main():
                   f"> bound {args.speed_bound:g}")
             status = 1
         flux_error = row["heat_flux_top"] / q_exact - 1
-        if args.flux_bound is not None and abs(flux_error) > args.flux_bound:
+        if args.flux_bound is not None and not abs(flux_error) <= args.flux_bound:  # also a missing flux
             print(f"FAILED: N = {row['n']}: top heat flux {row['heat_flux_top']:.5f} is {100 * flux_error:+.2f}% "
                   f"from the series' {q_exact:.5f} (bound {100 * args.flux_bound:g}%)")
             status = 1

@@ -88,6 +88,7 @@ namespace veisph
         const int    hi    = static_cast<int>(std::ceil((theta + half) / delta - 0.5));
         return {lo, std::min(hi, lo + static_cast<int>(s.n) - 1)};
       }
+    // |d| (not d): fluid particles round a convex corner, behind the line of the patch, are fitted too
     const Patch &patch = geometry.get_patches()[s.index];
     const double d     = (x - patch.a) * patch.normal();
     if (std::abs(d) >= support)

@@ -35,8 +35,8 @@ ENDFOREACH()
 # - heated_cavity: the differentially heated cavity of de Vahl Davis (1983) at Ra = 1e4,
 #   dx = 1/40, to t = 40 (prm/heated_cavity.prm through benchmarks/heated_cavity.py): the mean
 #   Nusselt number of each wall over 30 <= t <= 40 against 2.243. Measured -0.26% (1 rank) and
-#   -0.24% (2 ranks; n . grad theta from the particles' SPH gradient instead of the anchored fit
-#   gives -5.5%): bound 0.5%.
+#   -0.24% (2 ranks): bound 0.5%. (n . grad theta from the first layer's SPH gradient instead of
+#   the anchored fit gives -5.5%.)
 FOREACH(_ranks 1 2)
   ADD_TEST(NAME temperature/heated_cavity.mpirun=${_ranks}
     COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/benchmarks/heated_cavity.py --binary $<TARGET_FILE:veisph>

@@ -130,9 +130,12 @@ namespace veisph
      * apart (SurfaceSamples), n . grad theta at each from the quadratic
      * least-squares fit over the fluid particles within the kernel support
      * that takes the wall temperature at the sample
-     * (QuadraticFit::anchored_gradient). For a layer of depth H between walls Delta theta apart,
-     * q H / Delta theta is the Nusselt number (+1 at the hot and -1 at the cold
-     * wall for pure conduction). Collective.
+     * (QuadraticFit::anchored_gradient), at the particles' positions of
+     * that update (the step's predicted ones). The length is the whole
+     * surface's: a sample with no fluid particle within reach (a wall above
+     * a free surface) adds nothing. For a layer of depth H between walls
+     * Delta theta apart, q H / Delta theta is the Nusselt number (+1 at the
+     * hot and -1 at the cold wall for pure conduction).
      */
     double
     heat_flux(const unsigned int k) const;
