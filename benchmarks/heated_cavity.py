@@ -13,7 +13,8 @@ half, which must be small for the flow to count as steady). It prints a
 Markdown table against the benchmark values, writes
 benchmarks/results/heated_cavity.csv and draws
 benchmarks/results/heated_cavity.png (the error of the mean of the two walls
-against the particle spacing and against the run's wall time).
+against the particle spacing and against the run's wall time; a run that
+blew up is a row with nan and no point).
 
 Examples (from the repository root)::
 
@@ -92,7 +93,7 @@ def read_rows(path):
 
 
 def chart(rows, path):
-    """Error against spacing and against wall time, one line per Rayleigh number."""
+    """Signed error against spacing and against wall time, one line per Rayleigh number."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -101,14 +102,16 @@ def chart(rows, path):
         series = sorted((r for r in rows if r["rayleigh"] == rayleigh and r["error"] == r["error"]),
                         key=lambda r: r["particles_across"])
         dx = [1 / r["particles_across"] for r in series]
-        error = [abs(r["error"]) * 100 for r in series]
+        error = [r["error"] * 100 for r in series]
         wall = [r["wall_seconds"] for r in series]
         label = f"Ra = {rayleigh:.0e}"
-        left.loglog(dx, error, "o-", label=label)
-        right.loglog(wall, error, "o-", label=label)
+        left.semilogx(dx, error, "o-", label=label)
+        right.semilogx(wall, error, "o-", label=label)
     for axis in (left, right):
-        axis.axhline(1.0, color="grey", linestyle="--", linewidth=0.8)
-        axis.set_ylabel("|Nu / Nu_benchmark - 1| (%)")
+        for level in (-1.0, 1.0):
+            axis.axhline(level, color="grey", linestyle="--", linewidth=0.8)
+        axis.axhline(0.0, color="black", linewidth=0.6)
+        axis.set_ylabel("Nu / Nu_benchmark - 1 (%)")
         axis.grid(True, which="both", alpha=0.3)
         axis.legend()
     left.set_xlabel("particle spacing dx")
@@ -149,13 +152,14 @@ def main():
                     print(f"Ra = {rayleigh:g}, N = {across}: Nu {row['nu_mean']:.4f} "
                           f"({100 * row['error']:+.2f}%), {row['wall_seconds']} s", flush=True)
         rows.sort(key=lambda r: (r["rayleigh"], r["particles_across"]))
-    if not args.no_run and not args.no_csv:
+    if not args.no_csv:
         path.parent.mkdir(parents=True, exist_ok=True)
         with open(path, "w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=FIELDS)
             writer.writeheader()
             for row in rows:
-                writer.writerow({k: row[k] for k in FIELDS})
+                writer.writerow({k: int(row[k]) if k in ("particles_across", "particles", "steps") else row[k]
+                                 for k in FIELDS})
     print("A failed run (nan) blew up; 'steps' is then its last good step.")
     print("| Ra | N across | particles | steps | wall time | Nu hot | Nu cold | benchmark | error | drift |")
     print("|---|---|---|---|---|---|---|---|---|---|")
