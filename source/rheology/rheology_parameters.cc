@@ -50,7 +50,9 @@ namespace veisph
                         "with the plain formulation): the conformation is carried to the shifted position (the "
                         "reference code has it disabled). Off by default: in the Oldroyd-B start-up it changed the "
                         "mean velocity error by +0.5% (dx = 1/30) and +1.8% (1/40), i.e. not measurably better "
-                        "(doc/benchmarks.md).");
+                        "(doc/benchmarks.md). Where the shifting moves particles across curved streamlines it is "
+                        "needed: the Oldroyd-B Taylor-Couette conformation converges only with it (A_rtheta "
+                        "relative L2 9.5e-4 at dx = 1/30, 1.2e-2 without).");
     }
     prm.leave_subsection();
   }

@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: LGPL-2.1-or-later
 #
 # Taylor-Couette flow of an Oldroyd-B fluid (prm/taylor_couette.prm with 'Constitutive model =
-# oldroyd b', beta = 0.5, Wi = 0.25, Re = 1), log conformation, to t = T. Usage:
+# oldroyd b', beta = 0.5, Wi = 0.25, Re = 1, 'ALE conformation correction = true'), log
+# conformation, to t = T. Usage:
 #
 #   check_taylor_couette_oldroyd_b.py BINARY NRANKS CASE.prm SOURCE_DIR [PARTICLE_SPACING [T]]
 #
@@ -13,16 +14,17 @@
 # the total torque -4 pi B/Re on the inner circle, the polymer part (1 - beta) of it.
 # Compared over the particles more than 2 h from both circles (the polar components of the
 # particles' conformation) and on the circles' torques. Measured at T = 2.5 (steady from t = 2):
-#                                  dx = 1/20   dx = 1/30
-#   u_theta, relative L2           9.9e-4      5.0e-3
-#   A_rtheta, relative L2          9.0e-3      1.2e-2
-#   A_thetatheta - 1, relative L2  2.0e-2      2.2e-2
-#   max |A_rr - 1|                 1.0e-2      1.8e-2
-#   inner torque                   +3.69%      +3.57%
-#   outer torque                   +1.58%      +1.11%
-# This does not converge yet: at dx = 1/30 u_theta is 2e-4 to 1.9e-3 above the Newtonian profile
-# across the whole gap and A_rtheta 3.7% too large in the ring next to the inner circle (the rings
-# printed below). The test guards the values at dx = 1/20 (bounds about 15% above them); doc/benchmarks.md says more.
+#                                  dx = 1/20   dx = 1/30   dx = 1/40
+#   u_theta, relative L2           6.0e-4      2.0e-3      1.3e-3
+#   A_rtheta, relative L2          2.9e-3      9.5e-4      6.8e-4
+#   A_thetatheta - 1, relative L2  4.6e-3      1.7e-3      1.3e-3
+#   max |A_rr - 1|                 1.3e-3      1.5e-3      8.3e-4
+#   inner torque                   +2.94%      +1.93%      +1.15%
+#   outer torque                   +1.32%      +0.76%      +0.44%
+# The shifting moves the particles across the curved streamlines all the time; without the ALE
+# correction of the conformation the errors do not converge (A_rtheta 9.0e-3 and 1.2e-2 at 1/20
+# and 1/30). The test guards the values at dx = 1/20 (bounds about 15% above them);
+# doc/benchmarks.md says more.
 import csv, math, os, shutil, subprocess, sys, tempfile
 import numpy as np
 
@@ -39,7 +41,8 @@ out = os.path.join(work, "run")
 subprocess.run(["mpirun", "--oversubscribe", "-np", nranks, binary, case, "--set", "Output/Directory=" + out,
                 "--set", "Discretisation/Particle spacing=" + spacing, "--set", "Time/End time=" + end,
                 "--set", "Output/Interval=" + end, "--set", "Physics/Constitutive model=oldroyd b",
-                "--set", "Physics/Viscosity ratio=%g" % beta, "--set", "Physics/Weissenberg number=%g" % wi],
+                "--set", "Physics/Viscosity ratio=%g" % beta, "--set", "Physics/Weissenberg number=%g" % wi,
+                "--set", "Physics/ALE conformation correction=true"],
                check=True, env=env, stdout=subprocess.DEVNULL)
 failures = []
 
@@ -92,12 +95,12 @@ print("  torque: inner %.5f (%+.2f%%), outer %.5f (%+.2f%%), inner polymer part 
       % (inner, 100 * (-inner / torque - 1), outer, 100 * (outer / torque - 1), inner_p,
          100 * (-inner_p / ((1 - beta) * torque) - 1)))
 check("at t = %s" % end, abs(last["time"] - float(end)) < 1e-9)
-check("u_theta within 1.15e-3 (relative L2)", e_u <= 1.15e-3)
-check("A_rtheta within 1.05e-2 (relative L2)", e_rt <= 1.05e-2)
-check("A_thetatheta - 1 within 2.35e-2 (relative L2)", e_tt <= 2.35e-2)
-check("A_rr = 1 to 1.15e-2", e_rr <= 1.15e-2)
-check("inner torque within 4.25% of -4 pi B/Re", abs(-inner / torque - 1) <= 0.0425)
-check("outer torque within 1.8% of 4 pi B/Re", abs(outer / torque - 1) <= 0.018)
+check("u_theta within 6.9e-4 (relative L2)", e_u <= 6.9e-4)
+check("A_rtheta within 3.4e-3 (relative L2)", e_rt <= 3.4e-3)
+check("A_thetatheta - 1 within 5.3e-3 (relative L2)", e_tt <= 5.3e-3)
+check("A_rr = 1 to 1.5e-3", e_rr <= 1.5e-3)
+check("inner torque within 3.4% of -4 pi B/Re", abs(-inner / torque - 1) <= 0.034)
+check("outer torque within 1.5% of 4 pi B/Re", abs(outer / torque - 1) <= 0.015)
 check("N1 is the particles' tau_xx - tau_yy",
       np.abs(n1 - (last["fields"]["polymer_stress"][:, 0, 0] - last["fields"]["polymer_stress"][:, 1, 1])).max()
       <= 1e-6 * np.abs(n1).max())
