@@ -17,24 +17,27 @@ velocity of the mode is largest, and fits a straight line to log |v| against t
 over --fit-start <= t <= --fit-end: the slope is the growth rate sigma (the
 same fit of log(kinetic energy)/2 is printed as a check, and the slopes over
 the first and the second half of the window show how close to exponential the
-growth is).  Ra_c is the zero of sigma(Ra), by linear
-interpolation between the two Rayleigh numbers on either side of the sign
-change (the bracket).  The linear theory's growth rate at the same wavenumber
-2 pi/L (Chebyshev collocation, 48 points) is printed next to it; at the default
-L = 2 (k = pi), the critical Ra of the theory is 1707.92 instead of 1707.76 at
-k = 3.117.
+growth is).  Ra_c is the zero of sigma(Ra), by linear interpolation between
+the two Rayleigh numbers on either side of the sign change (the bracket).  The
+linear theory's growth rate at the same wavenumber 2 pi/L (Chebyshev
+collocation, 48 points) is printed next to it; at the default L = 2 (k = pi)
+the theory's critical Ra is 1707.92 instead of 1707.76 at k = 3.117.
 
 With --oldroyd the runs are Oldroyd-B (Physics/Constitutive model = oldroyd b,
-viscosity ratio --beta) at the given Rayleigh and Weissenberg numbers: the script
-also counts the sign changes of the probe velocity (an oscillatory mode) and
-estimates the angular frequency from their spacing; the theory gives the
-leading complex eigenvalue, from the quadratic eigenvalue problem of the
-Oldroyd-B fluid with relaxation time Wi (in free-fall times).
+viscosity ratio --beta) at the given Rayleigh and Weissenberg numbers.  The
+script counts the sign changes of the probe velocity; where it changes sign at
+least twice (an oscillatory mode), sigma and the angular frequency omega come
+from a least-squares fit of a exp(sigma t) cos(omega t + phi) + b over
+t >= --fit-start.  The theory is then the leading eigenvalue of the quadratic
+eigenvalue problem of the Oldroyd-B layer with relaxation time Wi (in
+free-fall times); --theory-wi prints its onset (Ra and omega) against Wi.
 
 Writes benchmarks/results/rayleigh_benard_onset.csv (one row per run) and the
 chart benchmarks/results/rayleigh_benard_onset.png (sigma against Ra, one
-series per spacing, the theory's curve, 1707.76 marked).  The runs stay in
---workdir, so --no-run re-analyses them.
+series per spacing, the theory's curve, 1707.76 marked; |v| at the probe
+against t), or, for Oldroyd-B runs only, the probe velocities.  The runs stay
+in --workdir, so --no-run re-analyses them.  --summarise prints the means of a
+finished run of the shipped case (its steady rolls).
 
 Examples (from the repository root)::
 
@@ -148,8 +151,9 @@ def theory_onset(k, wi, beta, ra_low=400.0, ra_high=1800.0, step=20.0):
 
 # ---------------------------------------------------------------- runs
 
-def run_name(spacing, ra, wi=None):
-    name = f"dx{spacing:g}-ra{ra:g}"
+def run_name(spacing, ra, wi=None, variant=""):
+    """Run directory name; variant names the options that differ from the defaults."""
+    name = f"dx{spacing:g}-ra{ra:g}" + variant
     return name if wi is None else f"oldroyd-b-wi{wi:g}-" + name
 
 
@@ -177,6 +181,12 @@ def sets_for(spacing, ra, width, eps, end_time, wi=None, beta=0.5, shifting="no-
         sets.update({"Physics/Constitutive model": "oldroyd b", "Physics/Viscosity ratio": beta,
                      "Physics/Weissenberg number": wi})
     return sets
+
+
+def spacing_label(dx):
+    """1/n if dx is the inverse of an integer, else dx."""
+    n = 1.0 / dx
+    return f"1/{round(n)}" if abs(n - round(n)) < 1e-9 else f"{dx:g}"
 
 
 def slope(t, y):
@@ -278,7 +288,7 @@ def plot(rows, width, path, workdir=None, fit_window=None):
     for spacing in spacings:
         series = sorted([r for r in newtonian if r["spacing"] == spacing], key=lambda r: r["ra"])
         line, = ax.plot([r["ra"] for r in series], [r["sigma"] for r in series], "o-",
-                        label=f"SPH, dx = 1/{1 / spacing:.0f}")
+                        label=f"SPH, dx = {spacing_label(spacing)}")
         found = bracket(series)
         if found:
             ax.plot([found[2]], [0], "x", color=line.get_color(), ms=9)
@@ -292,7 +302,7 @@ def plot(rows, width, path, workdir=None, fit_window=None):
     if workdir is not None and spacings:
         finest = spacings[-1]
         for r in sorted([r for r in newtonian if r["spacing"] == finest], key=lambda r: r["ra"]):
-            probes = run_case.read_csv(Path(workdir) / run_name(finest, r["ra"]) / "probes.csv")
+            probes = run_case.read_csv(Path(r["outdir"]) / "probes.csv")
             keep = probes["velocity_y"] != 0
             right.semilogy(probes["time"][keep], np.abs(probes["velocity_y"][keep]), label=f"Ra = {r['ra']:g}")
         if fit_window:
@@ -300,7 +310,7 @@ def plot(rows, width, path, workdir=None, fit_window=None):
                 right.axvline(t, color="0.5", lw=0.8, ls=":")
         right.set_xlabel("t (free-fall times)")
         right.set_ylabel("|v| at the probe")
-        right.set_title(f"probe velocity, dx = 1/{1 / finest:.0f} (dotted: fit window)")
+        right.set_title(f"probe velocity, dx = {spacing_label(finest)} (dotted: fit window)")
         right.legend(fontsize=8)
     else:
         right.set_visible(False)
@@ -318,13 +328,13 @@ def plot_oldroyd(rows, path, workdir):
     fig, axes = plt.subplots(1, len(ras), figsize=(5.5 * len(ras), 4.2), squeeze=False)
     for ax, ra in zip(axes[0], ras):
         for r in sorted([r for r in rows if r["ra"] == ra], key=lambda r: r["wi"]):
-            probes = run_case.read_csv(Path(workdir) / run_name(r["spacing"], ra, r["wi"]) / "probes.csv")
+            probes = run_case.read_csv(Path(r["outdir"]) / "probes.csv")
             ax.plot(probes["time"], probes["velocity_y"] / r["eps"],
                     label=f"Wi = {r['wi']:g}: sigma = {r['sigma']:+.4f} (theory {r['sigma_theory']:+.4f})")
         ax.axhline(0, color="0.5", lw=0.8)
         ax.set_xlabel("t (free-fall times)")
         ax.set_ylabel("v at the probe / eps")
-        ax.set_title(f"Oldroyd-B, beta = {rows[0]['beta']:g}, Ra = {ra:g}, dx = 1/{1 / rows[0]['spacing']:.0f}")
+        ax.set_title(f"Oldroyd-B, beta = {rows[0]['beta']:g}, Ra = {ra:g}, dx = {spacing_label(rows[0]['spacing'])}")
         ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -392,12 +402,20 @@ def main():
         ra, wi, end_time = (float(v) for v in entry.split(":"))
         jobs += [(dx, ra, wi, end_time) for dx in spacings]
     workdir = Path(args.workdir)
+    variant = ""  # the options that differ from the defaults, in the run directory names
+    if args.eps != 1e-4:
+        variant += f"-eps{args.eps:g}"
+    if args.width != 2.0:
+        variant += f"-width{args.width:g}"
+    if args.shifting != "no-tensile":
+        variant += f"-shifting-{args.shifting}"
     rows = []
     for dx, ra, wi, end_time in jobs:
         periods = args.width / dx
         if abs(periods - round(periods)) > 1e-9:
             raise SystemExit(f"spacing {dx:g} does not divide the width {args.width:g}")
-        outdir = workdir / run_name(dx, ra, wi)
+        outdir = workdir / run_name(dx, ra, wi, variant + (f"-beta{args.beta:g}" if wi is not None and
+                                                            args.beta != 0.5 else ""))
         if args.no_run and not (outdir / "probes.csv").exists():
             print(f"{outdir}: no run, left out")
             continue
@@ -408,7 +426,7 @@ def main():
         row = {"spacing": dx, "width": args.width, "ra": ra, "wi": "" if wi is None else wi,
                "beta": "" if wi is None else args.beta, "eps": args.eps, "end_time": end_time,
                "fit_start": args.fit_start,
-               "fit_end": min(args.fit_end, end_time), "shifting": args.shifting}
+               "fit_end": min(args.fit_end, end_time), "shifting": args.shifting, "outdir": str(outdir)}
         row.update(analyse(outdir, args.fit_start, min(args.fit_end, end_time)))
         eigen = theory_growth(ra, k, 0.0 if wi is None else wi, 1.0 if wi is None else args.beta)[0]
         row["sigma_theory"] = float(eigen.real)
@@ -420,7 +438,7 @@ def main():
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     for r in rows:
-        cells = [f"1/{1 / r['spacing']:.0f}", f"{r['wi']}" if r["wi"] != "" else "-", f"{r['ra']:g}",
+        cells = [spacing_label(r["spacing"]), f"{r['wi']}" if r["wi"] != "" else "-", f"{r['ra']:g}",
                  f"{r['sigma']:+.4f}", f"{r['sigma_theory']:+.4f}",
                  f"{r['sigma_first_half']:+.4f}", f"{r['sigma_second_half']:+.4f}",
                  f"{r['sigma_ke']:+.4f}", str(r["sign_changes"]),
