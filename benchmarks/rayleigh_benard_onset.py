@@ -372,6 +372,10 @@ def main():
     parser.add_argument("--csv-name", default="rayleigh_benard_onset.csv",
                         help="file name in benchmarks/results/ (the chart takes its stem)")
     parser.add_argument("--no-csv", action="store_true", help="do not write benchmarks/results/")
+    parser.add_argument("--ranks", type=int, default=1, help="MPI ranks of every run")
+    parser.add_argument("--check-bracket", type=float, default=None, metavar="FRACTION",
+                        help="exit with 1 unless, at every spacing, the growth rate changes sign between two "
+                             "Rayleigh numbers within FRACTION of 1707.76 (the ctest uses 0.03)")
     parser.add_argument("--summarise", metavar="RUN_DIR", default=None,
                         help="only print the means of kinetic energy, max speed and the wall heat fluxes of a "
                              "finished run of the case over t >= --from (its steady rolls)")
@@ -422,7 +426,7 @@ def main():
         if not args.no_run:
             sets = sets_for(dx, ra, args.width, args.eps, end_time, wi, args.beta, args.shifting)
             print(f"running {outdir.name} ...", flush=True)
-            run_case.run(CASE, outdir, sets=sets, ranks=1, binary=args.binary)
+            run_case.run(CASE, outdir, sets=sets, ranks=args.ranks, binary=args.binary)
         row = {"spacing": dx, "width": args.width, "ra": ra, "wi": "" if wi is None else wi,
                "beta": "" if wi is None else args.beta, "eps": args.eps, "end_time": end_time,
                "fit_start": args.fit_start,
@@ -447,6 +451,10 @@ def main():
         print("| " + " | ".join(cells) + " |")
 
     newtonian = [r for r in rows if r["wi"] == ""]
+    status = 0
+    if args.check_bracket is not None and not newtonian:
+        print("FAILED: --check-bracket needs Newtonian runs")
+        status = 1
     if newtonian:
         ra_theory = theory_critical(k)
         print(f"linear theory at k = {k:.4f}: Ra_c = {ra_theory:.2f} (1707.76 at k = 3.117)")
@@ -454,8 +462,16 @@ def main():
             found = bracket([r for r in newtonian if r["spacing"] == dx])
             if found is None:
                 print(f"dx = {dx:g}: no sign change of sigma over the Rayleigh numbers run")
+                if args.check_bracket is not None:
+                    print(f"FAILED: dx = {dx:g}: no bracket")
+                    status = 1
                 continue
             low, high, ra_c = found
+            if args.check_bracket is not None and not (RA_C * (1 - args.check_bracket) <= low and
+                                                       high <= RA_C * (1 + args.check_bracket)):
+                print(f"FAILED: dx = {dx:g}: the bracket {low:g} .. {high:g} is not within "
+                      f"{100 * args.check_bracket:g}% of 1707.76")
+                status = 1
             print(f"dx = {dx:g}: bracket {low:g} < Ra_c < {high:g} "
                   f"({100 * (low / RA_C - 1):+.2f}%, {100 * (high / RA_C - 1):+.2f}% of 1707.76); "
                   f"interpolated Ra_c = {ra_c:.1f} ({100 * (ra_c / RA_C - 1):+.2f}% of 1707.76, "
@@ -481,7 +497,9 @@ def main():
         elif rows:
             plot_oldroyd(rows, chart, workdir)
             print(f"wrote {chart.relative_to(REPO_ROOT)}")
-    return 0
+    if args.check_bracket is not None and status == 0:
+        print("onset bracket check passed")
+    return status
 
 
 if __name__ == "__main__":

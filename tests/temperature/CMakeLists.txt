@@ -44,3 +44,16 @@ FOREACH(_ranks 1 2)
             --error-bound 5e-3)
   SET_TESTS_PROPERTIES(temperature/heated_cavity.mpirun=${_ranks} PROPERTIES LABELS "temperature" TIMEOUT 600)
 ENDFOREACH()
+# - rayleigh_benard_onset: the onset of Rayleigh-Benard convection between rigid walls from the
+#   growth rate of a seeded mode (benchmarks/rayleigh_benard_onset.py, doc/benchmarks.md
+#   "Temperature: Rayleigh-Benard onset"), dx = 1/32, Ra = 1680 and 1740 (-1.6% and +1.9% of
+#   1707.76), to t = 50: the growth rate must change sign between them (measured on 1 rank
+#   -0.0045 and +0.0062). Two runs of about 40 s each per rank count.
+FOREACH(_ranks 1 2)
+  ADD_TEST(NAME temperature/rayleigh_benard_onset.mpirun=${_ranks}
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/benchmarks/rayleigh_benard_onset.py --binary $<TARGET_FILE:veisph>
+            --ra 1680,1740 --spacings 0.03125 --end-time 50 --ranks ${_ranks} --no-csv --check-bracket 0.03
+            --workdir ${CMAKE_CURRENT_BINARY_DIR}/rayleigh_benard_onset.mpirun=${_ranks})
+  SET_TESTS_PROPERTIES(temperature/rayleigh_benard_onset.mpirun=${_ranks} PROPERTIES LABELS "temperature;slow"
+                       TIMEOUT 900)
+ENDFOREACH()
