@@ -361,7 +361,8 @@ def main():
     parser.add_argument("--end-time", type=float, default=60.0, help="end time of the Newtonian runs")
     parser.add_argument("--fit-start", type=float, default=10.0, help="start of the fit window")
     parser.add_argument("--fit-end", type=float, default=50.0,
-                        help="end of the fit window (an oscillating signal: the peaks over the whole run)")
+                        help="end of the fit window (a probe velocity that changes sign twice or more: the "
+                             "damped-cosine fit runs from --fit-start to the end of the run)")
     parser.add_argument("--oldroyd", default="", metavar="RA:WI:END,...",
                         help="Oldroyd-B runs, each as Rayleigh number:Weissenberg number:end time (empty: none)")
     parser.add_argument("--beta", type=float, default=0.5, help="viscosity ratio of the Oldroyd-B runs")
